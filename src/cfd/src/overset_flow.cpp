@@ -23,8 +23,9 @@ OversetFlow::OversetFlow(fluid::FluidSettings fluid, OversetFlowSettings s)
       if (s_.reassemble || !assembled_once_) assemble();
       moved_ = false;
     }
-    update_fortified();
+    if (!s_.implicit_coupling) update_fortified();
   });
+  if (s_.implicit_coupling) solver_.set_receiver_update([this] { update_fortified(); });
 }
 
 int OversetFlow::add_block(const fluid::NodeBox& grid, const std::string& name,
@@ -169,7 +170,7 @@ void OversetFlow::initialise(const std::function<fluid::State(const Vec3& x)>& q
   for (auto& b : solver_.blocks()) {
     b.p_n = b.p;
     b.u_n = b.u, b.v_n = b.v, b.w_n = b.w;
-    b.u_nm1 = b.u, b.v_nm1 = b.v, b.w_nm1 = b.w;
+    b.p_nm1 = b.p, b.u_nm1 = b.u, b.v_nm1 = b.v, b.w_nm1 = b.w;
   }
   solver_.update_ghosts();
 }

@@ -103,9 +103,11 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
   fs.residual_drop = s.residual_drop;
   fs.residual_abs = 1e-12;
   fs.krylov_dim = s.krylov_dim;
+  fs.extrapolate = s.extrapolate;
   if (!s.output_dir.empty()) fs.failure_dir = s.output_dir;
   OversetFlowSettings os;
   os.reassemble = !s.rotating_background;
+  os.implicit_coupling = s.implicit_coupling;
   os.assembly.interpolation = s.interpolation;
   os.assembly.overlap_layers = s.overlap_layers;
   OversetFlow flow(fs, os);

@@ -88,6 +88,45 @@ TEST(OversetFlow, OverlapLayersWidenTheOverlap) {
   EXPECT_LT(computed_background(0), computed_background(3));
 }
 
+// With the fortified targets q_f re-interpolated inside the Newton-Krylov operator, one Newton
+// step solves the blocks together; held at their values from the start of the step (lagged),
+// the blocks only see each other's new state at the next Newton step. Measured against the
+// converged step: the residual of the computed cells cannot show it (it is evaluated with the
+// fringe values the step left, whatever they are).
+TEST(OversetFlow, ImplicitCouplingConvergesTheBlocksWithinANewtonStep) {
+  auto velocity_after_step = [](bool implicit, int newton_steps) {
+    fluid::FluidSettings fs = settings();
+    fs.krylov_dim = 30;
+    fs.max_subiterations = 31 * newton_steps;
+    fs.residual_drop = 1e-14;
+    fs.residual_abs = 1e-13;
+    flexfly::cfd::OversetFlowSettings s;
+    s.implicit_coupling = implicit;
+    OversetFlow flow(fs, s);
+    flow.add_block(fluid::cartesian_grid(8, 8, 8, Vec3::Constant(-2), Vec3::Constant(2)), "bg", kFar);
+    flow.add_block(fluid::cartesian_grid(12, 12, 12, Vec3::Constant(-1.5), Vec3::Constant(1.5)), "fine", kOverset);
+    flow.initialise(field);
+    flow.step();
+    std::vector<double> u;
+    for (const auto& b : flow.solver().blocks())
+      for (int k = 0; k < b.nk; ++k)
+        for (int j = 0; j < b.nj; ++j)
+          for (int i = 0; i < b.ni; ++i)
+            if (b.iblank[b.cell(i, j, k)] == 1) u.push_back(b.u[b.cell(i, j, k)]);
+    return u;
+  };
+  const auto converged = velocity_after_step(true, 6);
+  auto error = [&](const std::vector<double>& u) {
+    double e = 0;
+    for (std::size_t n = 0; n < u.size(); ++n) e = std::max(e, std::abs(u[n] - converged[n]));
+    return e;
+  };
+  const double implicit = error(velocity_after_step(true, 1)), lagged = error(velocity_after_step(false, 1));
+  // Measured: 2.9e-4 against 2.9e-2; six lagged Newton steps still leave 9e-3.
+  EXPECT_LT(implicit, 0.05 * lagged);
+  EXPECT_LT(error(velocity_after_step(false, 6)), 0.5 * lagged);  // towards the same solution, slowly
+}
+
 TEST(OversetFlow, RejectsANonPositiveSigma) {
   flexfly::cfd::OversetFlowSettings s;
   s.sigma = 0;

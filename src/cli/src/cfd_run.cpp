@@ -97,6 +97,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   s.interpolation = c.string("cfd.interpolation") == "triquadratic" ? overset::Interpolation::triquadratic
                                                                      : overset::Interpolation::trilinear;
   s.overlap_layers = int(c.integer("cfd.overlap_layers"));
+  s.implicit_coupling = c.string("cfd.coupling") == "implicit";
+  s.extrapolate = c.boolean("cfd.extrapolate");
   s.beta = c.real("cfd.beta");
   s.cfl = c.real("cfd.cfl");
   for (double a : c.reals("cfd.flow_vtk_angles")) s.flow_vtk_angles.push_back(a * deg);
@@ -146,6 +148,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   j["background"] = c.string("cfd.background");
   j["interpolation"] = c.string("cfd.interpolation");
   j["overlap_layers"] = c.integer("cfd.overlap_layers");
+  j["coupling"] = c.string("cfd.coupling");
+  j["extrapolate"] = c.boolean("cfd.extrapolate");
   j["cells"] = {{"wing", res.wing_cells}, {"background", res.background_cells}};
   j["Re"] = sc.reynolds();
   j["steps"] = res.steps;

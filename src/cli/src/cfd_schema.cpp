@@ -29,12 +29,20 @@ void add_cfd_keys(io::Schema& s) {
             "> 0: Newton-Krylov pseudo-time solver, GMRES of this dimension preconditioned by LU-SGS "
             "(docs/fluid.md); 0: plain LU-SGS sub-iterations.")
       .range(0, 1000);
+  s.boolean("cfd.extrapolate", false,
+            "Start every step's sub-iterations from the linear extrapolation 2 q(n) - q(n-1) of the "
+            "two earlier steps instead of q(n) (docs/cfd.md).");
   s.string("cfd.interpolation", "trilinear",
            "Donor stencils of the overset receivers: trilinear (8 cell centres, second order; the "
            "runs reported in docs/cfd.md) or triquadratic (27 centres, third order; what the "
            "rotated-block Taylor-Green check of `flexfly verify overset` needs to match the single "
            "grid).")
       .one_of({"trilinear", "triquadratic"});
+  s.string("cfd.coupling", "implicit",
+           "Overset coupling inside a step: implicit (the interpolated values q_f follow every "
+           "residual evaluation, also inside the Newton-Krylov operator) or lagged (q_f is set "
+           "once per Newton step and held; kept to measure the difference, docs/cfd.md).")
+      .one_of({"implicit", "lagged"});
   s.integer("cfd.overlap_layers", 0, "-",
             "Extra overlap of the blocks' computed regions, in cells beyond the minimum that "
             "implicit hole cutting leaves (docs/cfd.md).")

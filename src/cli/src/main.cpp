@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/log.hpp"
 #include "check_command.hpp"
 #ifdef FLEXFLY_HAVE_CAPTURE_CLI
 #include "flexfly/capture/cli.hpp"
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
   CLI::App app{"flexfly: simulator of insect-inspired flapping flight with flexible wings and bodies"};
   app.set_version_flag("--version", std::string("flexfly ") + FLEXFLY_VERSION);
   app.require_subcommand(1);
+  // Debug lines: per-step and per-Newton-step convergence of the fluid solver, and the like.
+  app.add_flag_callback("-v,--verbose", [] { flexfly::log::set_level(flexfly::log::Level::debug); },
+                        "Print debug lines (sub-iteration convergence) on stderr");
   flexfly::cli::add_run_command(app);
   flexfly::cli::add_check_command(app);
   flexfly::cli::add_schema_command(app);

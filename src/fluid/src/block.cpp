@@ -17,7 +17,7 @@ Block::Block(std::string block_name, int ci, int cj, int ck)
   x_n = x;
   x_nm1 = x;
   for (auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &p, &u, &v, &w, &p_n, &u_n, &v_n, &w_n,
-                  &u_nm1, &v_nm1, &w_nm1, &rp, &ru, &rv, &rw, &dp, &du, &dv, &dw, &diag,
+                  &p_nm1, &u_nm1, &v_nm1, &w_nm1, &rp, &ru, &rv, &rw, &dp, &du, &dv, &dw, &diag,
                   &sigma, &pf, &uf, &vf, &wfort})
     a->assign(nc, 0.0);
   for (int d = 0; d < 3; ++d) {
@@ -32,7 +32,7 @@ Block::Block(std::string block_name, int ci, int cj, int ck)
 
 std::size_t Block::memory_bytes() const {
   std::size_t n = (x.size() + x_n.size() + x_nm1.size() + x_ref.size()) * sizeof(Vec3) + iblank.size();
-  for (const auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &p, &u, &v, &w, &p_n, &u_n, &v_n, &w_n, &u_nm1,
+  for (const auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &p, &u, &v, &w, &p_n, &u_n, &v_n, &w_n, &p_nm1, &u_nm1,
                         &v_nm1, &w_nm1, &rp, &ru, &rv, &rw, &dp, &du, &dv, &dw, &diag, &sp, &su, &sv, &sw,
                         &sigma, &pf, &uf, &vf, &wfort})
     n += a->size() * sizeof(double);

@@ -161,6 +161,7 @@ void fill_direction(std::vector<Block>& blocks, int d, const GhostContext& ctx) 
 
 void fill_ghost_cells(std::vector<Block>& blocks, const GhostContext& ctx) {
   for (int d = 0; d < 3; ++d) fill_direction(blocks, d, ctx);
+  if (ctx.receivers) ctx.receivers();
 }
 
 }  // namespace flexfly::fluid

@@ -1,6 +1,7 @@
 #pragma once
 // Ghost-cell values from the boundary conditions, direction by direction so that edge and
 // corner ghosts take consistent values (each pass runs over the ghosts the earlier passes set).
+#include <functional>
 #include <vector>
 
 #include "flexfly/fluid/block.hpp"
@@ -12,6 +13,9 @@ struct GhostContext {
   int order = 0;      // time-scheme order (0 steady, 1 BDF1, 2 BDF2): wall grid velocity
   double dt = 1;
   State freestream{0, 0, 0, 0};
+  // Run after the ghost cells are filled, before the residual that needs them: an overset
+  // layer sets the fortified targets q_f from the current state here (empty: nothing).
+  std::function<void()> receivers;
 };
 
 void fill_ghost_cells(std::vector<Block>& blocks, const GhostContext& ctx);

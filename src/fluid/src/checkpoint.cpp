@@ -9,7 +9,10 @@
 namespace flexfly::fluid {
 namespace {
 
-constexpr std::uint64_t kMagic = 0x31504b4344554c46ull;  // "FLUDCKP1"
+// Version 2 adds the pressure of the previous level (the extrapolated first guess needs it);
+// version 1 files are still read, with that pressure taken equal to the current one.
+constexpr std::uint64_t kMagicV1 = 0x31504b4344554c46ull;  // "FLUDCKP1"
+constexpr std::uint64_t kMagic = 0x32504b4344554c46ull;    // "FLUDCKP2"
 
 template <class T>
 void put(std::ofstream& f, const T& v) {
@@ -59,13 +62,13 @@ void write_checkpoint_file(const std::string& path, const std::vector<Block>& bl
       put_vec(f, b.x_nm1);
       put_vec(f, b.vol_n);
       put_vec(f, b.vol_nm1);
-      for (const auto* a : {&b.p_n, &b.u_n, &b.v_n, &b.w_n, &b.u_nm1, &b.v_nm1, &b.w_nm1}) put_vec(f, *a);
+      for (const auto* a : {&b.p_n, &b.u_n, &b.v_n, &b.w_n, &b.p_nm1, &b.u_nm1, &b.v_nm1, &b.w_nm1}) put_vec(f, *a);
     } else {
       put_vec(f, b.x);
       put_vec(f, b.x_n);
       put_vec(f, b.vol);
       put_vec(f, b.vol_n);
-      for (const auto* a : {&b.p, &b.u, &b.v, &b.w, &b.u_n, &b.v_n, &b.w_n}) put_vec(f, *a);
+      for (const auto* a : {&b.p, &b.u, &b.v, &b.w, &b.p_n, &b.u_n, &b.v_n, &b.w_n}) put_vec(f, *a);
     }
   }
   if (!f) throw InputError(fmt::format("{}: write failed", path));
@@ -77,7 +80,8 @@ void read_checkpoint_file(const std::string& path, std::vector<Block>& blocks, d
   std::uint64_t magic = 0, nb = 0;
   std::int64_t st = 0;
   get(f, magic, path);
-  if (magic != kMagic) throw InputError(fmt::format("{}: not a flexfly fluid checkpoint", path));
+  if (magic != kMagic && magic != kMagicV1)
+    throw InputError(fmt::format("{}: not a flexfly fluid checkpoint", path));
   get(f, time, path);
   get(f, st, path);
   step = int(st);
@@ -98,15 +102,19 @@ void read_checkpoint_file(const std::string& path, std::vector<Block>& blocks, d
     get_vec(f, b.u, path, "u");
     get_vec(f, b.v, path, "v");
     get_vec(f, b.w, path, "w");
+    if (magic == kMagicV1)
+      b.p_n = b.p;
+    else
+      get_vec(f, b.p_n, path, "p_n");
     get_vec(f, b.u_n, path, "u_n");
     get_vec(f, b.v_n, path, "v_n");
     get_vec(f, b.w_n, path, "w_n");
     b.x_nm1 = b.x_n;
     b.vol_nm1 = b.vol_n;
+    b.p_nm1 = b.p_n;
     b.u_nm1 = b.u_n;
     b.v_nm1 = b.v_n;
     b.w_nm1 = b.w_n;
-    b.p_n = b.p;
   }
 }
 

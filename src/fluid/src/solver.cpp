@@ -129,6 +129,7 @@ void FluidSolver::initialise(const std::function<State(const Vec3& x)>& q0) {
     b.u_n = b.u;
     b.v_n = b.v;
     b.w_n = b.w;
+    b.p_nm1 = b.p;
     b.u_nm1 = b.u;
     b.v_nm1 = b.v;
     b.w_nm1 = b.w;
@@ -147,6 +148,7 @@ void FluidSolver::update_ghosts() {
   ctx.dt = s_.dt;
   ctx.freestream = {s_.freestream_pressure, s_.freestream_velocity.x(), s_.freestream_velocity.y(),
                     s_.freestream_velocity.z()};
+  ctx.receivers = receivers_;
   fill_ghost_cells(blocks_, ctx);
 }
 
@@ -186,6 +188,7 @@ StepReport FluidSolver::relax(int max_iterations, double t_new) {
   ctx.dt = s_.dt;
   ctx.freestream = {s_.freestream_pressure, s_.freestream_velocity.x(), s_.freestream_velocity.y(),
                     s_.freestream_velocity.z()};
+  ctx.receivers = receivers_;
   int work = 0;  // LU-SGS sweeps (each with a residual evaluation) so far
   for (int it = 0;; ++it) {
     if (hook_) hook_(work);
@@ -259,6 +262,24 @@ StepReport FluidSolver::relax(int max_iterations, double t_new) {
   return rep;
 }
 
+void FluidSolver::extrapolate_state() {
+  for (auto& b : blocks_) {
+    const int ni = b.ni, nj = b.nj, nk = b.nk;
+#pragma omp parallel for schedule(static) if (b.interior_cells() >= kParallelMinCells)
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < nj; ++j)
+        for (int i = 0; i < ni; ++i) {
+          const std::size_t c = b.cell(i, j, k);
+          // Fringe and hole cells are set by the fortified term (frozen holes must keep q_f).
+          if (b.iblank[c] != 1) continue;
+          b.p[c] = 2 * b.p_n[c] - b.p_nm1[c];
+          b.u[c] = 2 * b.u_n[c] - b.u_nm1[c];
+          b.v[c] = 2 * b.v_n[c] - b.v_nm1[c];
+          b.w[c] = 2 * b.w_n[c] - b.w_nm1[c];
+        }
+  }
+}
+
 StepReport FluidSolver::step() {
   if (!initialised_) throw InputError("fluid: step() before initialise()");
   if (s_.steady) throw InputError("fluid: step() on a steady problem; use solve_steady()");
@@ -269,6 +290,7 @@ StepReport FluidSolver::step() {
     b.x_n = b.x;
     std::swap(b.vol_nm1, b.vol_n);
     b.vol_n = b.vol;
+    std::swap(b.p_nm1, b.p_n);
     std::swap(b.u_nm1, b.u_n);
     std::swap(b.v_nm1, b.v_n);
     std::swap(b.w_nm1, b.w_n);
@@ -289,6 +311,7 @@ StepReport FluidSolver::step() {
     for (auto& b : blocks_) compute_grid_fluxes(b, time_order(), s_.dt);
   }
   update_sources(t_new);
+  if (s_.extrapolate && step_ > 0) extrapolate_state();
   StepReport rep = relax(s_.max_subiterations, t_new);
   time_ = t_new;
   ++step_;

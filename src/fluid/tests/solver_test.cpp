@@ -120,13 +120,18 @@ TEST(FluidSolver, FortifiedSourceForcesTarget) {
   EXPECT_NEAR(b.p[c], 0.5, 1e-5);
 }
 
-// Checkpoint/restart: a restarted run reproduces the uninterrupted run's forces bit for bit.
+// Checkpoint/restart: a restarted run reproduces the uninterrupted run's forces bit for bit,
+// also when the first guess of a step is extrapolated from the two earlier levels (which the
+// checkpoint must then hold, pressure included).
 TEST(FluidSolver, RestartReproducesForces) {
-  auto make = []() {
+ for (const bool extrapolate : {false, true}) {
+  SCOPED_TRACE(extrapolate ? "extrapolated first guess" : "first guess q(n)");
+  auto make = [extrapolate]() {
     FluidSettings s;
     s.reynolds = 50;
     s.dt = 0.05;
     s.max_subiterations = 8;
+    s.extrapolate = extrapolate;
     auto solver = std::make_unique<FluidSolver>(s);
     solver->add_block(cartesian_grid(8, 6, 1, Vec3(-1, 0, 0), Vec3(1, 1, 0.25)), "plate");
     solver->set_periodic(0, 0);
@@ -154,6 +159,42 @@ TEST(FluidSolver, RestartReproducesForces) {
   EXPECT_EQ(la.force().x(), lb.force().x());
   EXPECT_EQ(la.force().y(), lb.force().y());
   EXPECT_EQ(la.power(), lb.power());
+ }
+}
+
+// The extrapolated first guess 2 q(n) - q(n-1) is O(dt^2) from q(n+1) where q(n) is O(dt):
+// on a decaying Taylor-Green vortex the first residual of a step falls accordingly, and the
+// converged steps agree.
+TEST(FluidSolver, ExtrapolatedFirstGuessStartsCloser) {
+  auto run = [](bool extrapolate, double& residual0, double& u) {
+    FluidSettings s;
+    s.reynolds = 20;
+    s.dt = 0.05;
+    s.beta = 5;
+    s.cfl = 1e3;
+    s.max_subiterations = 60;
+    s.krylov_dim = 20;
+    s.residual_drop = 1e-8;
+    s.residual_abs = 1e-11;
+    s.extrapolate = extrapolate;
+    FluidSolver solver(s);
+    solver.add_block(cartesian_grid(16, 16, 1, Vec3::Zero(), Vec3(2 * M_PI, 2 * M_PI, 0.4)), "box");
+    for (int d = 0; d < 3; ++d) solver.set_periodic(0, d);
+    solver.initialise([](const Vec3& x) {
+      return State{-0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())), std::sin(x.x()) * std::cos(x.y()),
+                   -std::cos(x.x()) * std::sin(x.y()), 0};
+    });
+    StepReport rep;
+    for (int n = 0; n < 6; ++n) rep = solver.step();
+    residual0 = rep.residual0;
+    const Block& b = solver.block(0);
+    u = b.u[b.cell(3, 5, 0)];
+  };
+  double r_plain = 0, r_extra = 0, u_plain = 0, u_extra = 0;
+  run(false, r_plain, u_plain);
+  run(true, r_extra, u_extra);
+  EXPECT_LT(r_extra, 0.1 * r_plain);
+  EXPECT_NEAR(u_extra, u_plain, 1e-8);
 }
 
 // Couette flow between a fixed and a moving wall: the viscous wall force equals the exact

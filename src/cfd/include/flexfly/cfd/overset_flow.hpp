@@ -5,9 +5,10 @@
 // under another block or inside a wall (hole, 0). On fringe and hole cells the forcing
 // sigma (q_f - q), sigma large, enters the residual and the implicit diagonal of the LU-SGS
 // relaxation (flexfly/fluid), so that q = q_f there to round-off, implicitly. q_f is
-// re-interpolated from the donors' current values at every pseudo-time sub-iteration, so the
-// blocks are coupled to the convergence of the sub-iterations (the thesis solved each block
-// twice per step with q_f of the previous step; this is the converged limit of that).
+// re-interpolated from the donors' current values before every residual evaluation, those of
+// the Jacobian-free Newton-Krylov operator included, so the blocks are coupled inside the
+// Newton linearisation and converge together (the thesis solved each block twice per step
+// with q_f of the previous step; this is the converged limit of that).
 //
 // This layer only joins two libraries that do not know each other: fluid gets plain arrays
 // (iblank, sigma, q_f), overset gets plain node boxes.
@@ -28,6 +29,10 @@ struct OversetFlowSettings {
   // Redo hole cutting and donors after every grid motion. False is exact only when all blocks
   // move together as one rigid body (their relative positions never change).
   bool reassemble = true;
+  // True: q_f follows every residual evaluation (above). False: q_f is set once per Newton
+  // step (per LU-SGS sweep without Krylov) and held within it, a lagged coupling kept to
+  // measure what the implicit one buys (docs/cfd.md).
+  bool implicit_coupling = true;
 };
 
 struct OversetTimings {

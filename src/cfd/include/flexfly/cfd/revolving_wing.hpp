@@ -51,6 +51,8 @@ struct RevolvingCfdSettings {
   int krylov_dim = 30;           // > 0: Newton-Krylov pseudo-time solver (GMRES dimension)
   overset::Interpolation interpolation = overset::Interpolation::trilinear;  // donor stencils
   int overlap_layers = 0;        // extra overlap of the computed regions (OversetSettings)
+  bool implicit_coupling = true; // q_f at every residual evaluation (OversetFlowSettings)
+  bool extrapolate = false;      // first guess of a step 2 q(n) - q(n-1) (FluidSettings)
   std::string output_dir;        // "" writes nothing
   std::vector<double> flow_vtk_angles;  // revolution angles (rad) at which to write the flow
   int checkpoint_steps = 0;      // write a checkpoint every this many steps (0: at the end only)

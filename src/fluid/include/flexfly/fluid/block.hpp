@@ -65,9 +65,11 @@ struct Block {
   // (swept-volume rate, BDF-consistent) of face d at the cell's lower side.
   std::array<std::vector<double>, 3> sx, sy, sz, wf;
 
-  // Solution q = (p, u, v, w) at the current pseudo-iterate, velocity at t(n) and t(n-1).
+  // Solution q = (p, u, v, w) at the current pseudo-iterate, at t(n) and at t(n-1) (the BDF2
+  // term needs the velocity levels; the pressure levels serve the far field, the failure dump
+  // and the extrapolated first guess of a step).
   std::vector<double> p, u, v, w;
-  std::vector<double> p_n, u_n, v_n, w_n, u_nm1, v_nm1, w_nm1;  // p_n: last good state only
+  std::vector<double> p_n, u_n, v_n, w_n, p_nm1, u_nm1, v_nm1, w_nm1;
   // Work arrays: residual, correction, diagonal, face spectral radii per direction.
   std::vector<double> rp, ru, rv, rw, dp, du, dv, dw, diag;
   std::array<std::vector<double>, 3> rad;

@@ -26,6 +26,10 @@ struct FluidSettings {
   // many iterations per Newton step, right-preconditioned by one LU-SGS sweep (docs/fluid.md);
   // 0: plain LU-SGS. Either way max_subiterations caps the LU-SGS sweeps (+ residuals) per step.
   int krylov_dim = 0;
+  // Start the sub-iterations of a step from the linear extrapolation 2 q(n) - q(n-1) of the
+  // computed cells (iblank 1) instead of q(n): the Newton step then only has to correct an
+  // O(dt^2) error instead of the O(dt) change of the step.
+  bool extrapolate = false;
   double muscl_kappa = 1.0 / 3;  // MUSCL kappa: 1/3 third-order upwind-biased, -1 fully upwind
   bool limiter = false;          // van Albada limiter on the MUSCL slopes
   bool first_order = false;      // piecewise-constant reconstruction (for debugging/robust start)

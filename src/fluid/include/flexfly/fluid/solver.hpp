@@ -22,8 +22,14 @@ using MotionFunction = std::function<void(double t, int b, const std::vector<Vec
 // layer sets iblank, sigma and the fortified solution q_f of Eq. 2.3 (the solver itself knows
 // nothing of overset grids). The argument counts the work units done in the step (LU-SGS
 // sweeps); with krylov_dim > 0 the hook runs once per Newton step (arguments 0, then the
-// running count), and the fortified targets are held fixed within the Newton step.
+// running count).
 using SubiterationHook = std::function<void(int iteration)>;
+
+// Called after every ghost-cell fill, that is before every residual evaluation, those inside
+// the Jacobian-free Newton-Krylov operator included: the place where an overset layer sets
+// the fortified targets q_f from the current donor values, which makes the coupling of the
+// blocks part of the Newton linearisation instead of a lagged source.
+using ReceiverUpdate = std::function<void()>;
 
 struct StepReport {
   int step = 0;              // physical step number after the step (1 for the first)
@@ -52,6 +58,7 @@ public:
   void connect(int a, BlockFace fa, int b);
   void set_motion(MotionFunction f) { motion_ = std::move(f); }
   void set_subiteration_hook(SubiterationHook f) { hook_ = std::move(f); }
+  void set_receiver_update(ReceiverUpdate f) { receivers_ = std::move(f); }
 
   // Validate settings, grids (positive volumes) and connectivity, and set the initial state.
   void initialise(const std::function<State(const Vec3& x)>& q0);
@@ -85,6 +92,7 @@ public:
 private:
   void update_geometry(bool moved);
   void update_sources(double t);
+  void extrapolate_state();  // first guess of a step (FluidSettings::extrapolate)
   StepReport relax(int max_iterations, double t_new);
   [[noreturn]] void fail(const std::string& what, int b, int i, int j, int k, int it);
 
@@ -92,6 +100,7 @@ private:
   std::vector<Block> blocks_;
   MotionFunction motion_;
   SubiterationHook hook_;
+  ReceiverUpdate receivers_;
   double time_ = 0;
   int step_ = 0;
   bool initialised_ = false;
