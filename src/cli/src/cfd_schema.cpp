@@ -31,7 +31,9 @@ void add_cfd_keys(io::Schema& s) {
       .range(0, 1000);
   s.boolean("cfd.extrapolate", false,
             "Start every step's sub-iterations from the linear extrapolation 2 q(n) - q(n-1) of the "
-            "two earlier steps instead of q(n) (docs/cfd.md).");
+            "two earlier steps instead of q(n). Only with well-converged steps: at 30 sub-iterations "
+            "the revolving wing (coarse, AoA 40) grew an oscillation from 25 deg and diverged at "
+            "107 deg (docs/cfd.md).");
   s.string("cfd.interpolation", "trilinear",
            "Donor stencils of the overset receivers: trilinear (8 cell centres, second order; the "
            "runs reported in docs/cfd.md) or triquadratic (27 centres, third order; what the "
