@@ -6,12 +6,23 @@
 // 193:357). The LU-SGS sweep alone converges the elliptic pressure part of the dual-time
 // system at a rate 1 - O(sqrt(beta) h dt) per sweep; GMRES on the preconditioned operator
 // takes roughly the square root of that count.
+#include <array>
 #include <vector>
 
 #include "boundary.hpp"
 #include "residual.hpp"
 
 namespace flexfly::fluid {
+
+// Vectors of a Newton-Krylov step, kept from step to step: allocating the Krylov basis every
+// step cost 15 % of a revolving-wing run in page faults and zero fills (perf, session 5).
+struct KrylovWorkspace {
+  std::vector<double> wgt, ptd, q0, f0, z, w;
+  std::vector<std::vector<double>> basis;
+  std::vector<std::array<std::vector<double>, 3>> rad0;
+  std::vector<double> partial;  // chunk partial sums of the fused dot products
+  int reorthogonalised = 0;     // Gram-Schmidt second passes in the last step (diagnostics)
+};
 
 struct KrylovStep {
   int applications = 0;   // LU-SGS sweeps + residual evaluations done (work units)
@@ -23,6 +34,7 @@ struct KrylovStep {
 // and one residual evaluation), stops early when the estimated RMS of R / (V (1 + sigma))
 // falls below `target_rms`, then adds the correction to the state (ghosts left stale).
 KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s, const TimeContext& tc,
-                              const GhostContext& ctx, int max_inner, double target_rms);
+                              const GhostContext& ctx, int max_inner, double target_rms,
+                              KrylovWorkspace& ws);
 
 }  // namespace flexfly::fluid

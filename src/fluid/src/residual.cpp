@@ -1,5 +1,6 @@
 #include "residual.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "kernels.hpp"
@@ -77,6 +78,88 @@ inline FaceOut face_flux(const Block& b, const FluidSettings& s, int d, std::ptr
   return out;
 }
 
+// One row of faces of direction d along i: the faces whose right cell is c0 + i, i = 0..n-1,
+// none of them a wall face. The same arithmetic as face_flux in the same order (so the same
+// bits), written on raw pointers without branches so that GCC vectorises the row. Writes the
+// fluxes and the face spectral radii into the row buffers.
+struct FluxRow {
+  std::vector<double> p, u, v, w, rad;
+  void resize(std::size_t n) {
+    for (auto* a : {&p, &u, &v, &w, &rad}) a->resize(n);
+  }
+};
+
+template <bool FirstOrder, bool Limit>
+void flux_row(const FaceStencil& stencil, const FluidSettings& s, std::ptrdiff_t c0, int n, FluxRow& out) {
+  // A local copy: its pointers cannot change through the stores below, so the loads stay
+  // contiguous vector loads instead of gathers.
+  const FaceStencil fs = stencil;
+  const double beta = s.beta, inv_re = 1.0 / s.reynolds, k = s.muscl_kappa;
+  const std::ptrdiff_t sd = fs.sd;
+  double* __restrict op = out.p.data();
+  double* __restrict ou = out.u.data();
+  double* __restrict ov = out.v.data();
+  double* __restrict ow = out.w.data();
+  double* __restrict orad = out.rad.data();
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const std::ptrdiff_t R = c0 + i, L = R - sd;
+    const double sx = fs.sx[0][R], sy = fs.sy[0][R], sz = fs.sz[0][R], wf = fs.wf[R];
+    // First order: the cell values; else MUSCL from (LL, L, R) and (L, R, RR).
+    const std::ptrdiff_t LL = FirstOrder ? L : L - sd, RR = FirstOrder ? R : R + sd;
+    auto left = [&](const double* q) {
+      return FirstOrder ? q[L] : kernel::muscl_left(q[LL], q[L], q[R], k, Limit);
+    };
+    auto right = [&](const double* q) {
+      return FirstOrder ? q[R] : kernel::muscl_right(q[L], q[R], q[RR], k, Limit);
+    };
+    const Q l{left(fs.p), left(fs.u), left(fs.v), left(fs.w)};
+    const Q r{right(fs.p), right(fs.u), right(fs.v), right(fs.w)};
+    double rad;
+    Q f = kernel::roe_flux(l, r, sx, sy, sz, wf, beta, rad);
+    const auto G = fs.gradient(L, R);
+    double fu, fv, fw;
+    kernel::viscous_flux(G, sx, sy, sz, inv_re, fu, fv, fw);
+    f.u += fu;
+    f.v += fv;
+    f.w += fw;
+    const double s2 = sx * sx + sy * sy + sz * sz;
+    const double vf = 0.5 * (fs.vol[L] + fs.vol[R]);
+    op[i] = f.p;
+    ou[i] = f.u;
+    ov[i] = f.v;
+    ow[i] = f.w;
+    orad[i] = 0.5 * rad + 2.0 * inv_re * s2 / vf;
+  }
+}
+
+// Compiled three times, for AVX-512, AVX2 and the x86-64 baseline; the loader picks the widest
+// the CPU has (GCC function multi-versioning), so the binary stays portable. The file is built
+// with -ffp-contract=off (CMakeLists.txt): no FMA, so all three give the same bits. `flatten`
+// inlines the row kernels into each.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx512f", "avx2", "default"), flatten))
+#endif
+void flux_row(const FaceStencil& fs, const FluidSettings& s, std::ptrdiff_t c0, int n, FluxRow& out) {
+  if (s.first_order) flux_row<true, false>(fs, s, c0, n, out);
+  else if (s.limiter) flux_row<false, true>(fs, s, c0, n, out);
+  else flux_row<false, false>(fs, s, c0, n, out);
+}
+
+// Adds sign * F(face) to the residual of cell c0 + i, for the n faces of a row.
+inline void accumulate_row(Block& b, std::size_t c0, int n, double sign, const FluxRow& f) {
+  double* __restrict rp = b.rp.data() + c0;
+  double* __restrict ru = b.ru.data() + c0;
+  double* __restrict rv = b.rv.data() + c0;
+  double* __restrict rw = b.rw.data() + c0;
+  for (int i = 0; i < n; ++i) {
+    rp[i] += sign * f.p[std::size_t(i)];
+    ru[i] += sign * f.u[std::size_t(i)];
+    rv[i] += sign * f.v[std::size_t(i)];
+    rw[i] += sign * f.w[std::size_t(i)];
+  }
+}
+
 inline void accumulate(Block& b, std::ptrdiff_t c, double sign, const Q& f) {
   const auto u = std::size_t(c);
   b.rp[u] += sign * f.p;
@@ -85,16 +168,58 @@ inline void accumulate(Block& b, std::ptrdiff_t c, double sign, const Q& f) {
   b.rw[u] += sign * f.w;
 }
 
-// All faces of direction d on one line of cells along d, at fixed (a1, a2) in (e1, e2).
-inline void face_line(Block& b, const FluidSettings& s, int d, int i0, int j0, int k0) {
-  const std::ptrdiff_t sd = b.stride(d);
-  const int nd = b.n(d);
-  auto c = std::ptrdiff_t(b.cell(i0, j0, k0));
-  for (int f = 0; f <= nd; ++f, c += sd) {
-    const FaceOut o = face_flux(b, s, d, c, f, nd);
-    b.rad[d][std::size_t(c)] = o.rad;
-    if (f > 0) accumulate(b, c - sd, 1.0, o.f);
-    if (f < nd) accumulate(b, c, -1.0, o.f);
+// The faces of direction d at face index f (0..n(d)) on the row along i at (a1, a2) in the two
+// other directions: into the residuals of their left (+F) and right (-F) cells. A row of wall
+// faces goes through face_flux one face at a time.
+void face_row_across(Block& b, const FluidSettings& s, const FaceStencil& fs, int d, int f, int j, int k,
+                     FluxRow& buf) {
+  const int nd = b.n(d), ni = b.ni;
+  const std::size_t c0 = d == 1 ? b.cell(0, f, k) : b.cell(0, j, f);
+  const std::size_t sd = std::size_t(b.stride(d));
+  const bool wall = (f == 0 && b.bc[std::size_t(2 * d)].type == BcType::wall) ||
+                    (f == nd && b.bc[std::size_t(2 * d + 1)].type == BcType::wall);
+  if (wall) {
+    for (int i = 0; i < ni; ++i) {
+      const auto c = std::ptrdiff_t(c0) + i;
+      const FaceOut o = face_flux(b, s, d, c, f, nd);
+      b.rad[d][std::size_t(c)] = o.rad;
+      buf.p[std::size_t(i)] = o.f.p;
+      buf.u[std::size_t(i)] = o.f.u;
+      buf.v[std::size_t(i)] = o.f.v;
+      buf.w[std::size_t(i)] = o.f.w;
+    }
+  } else {
+    flux_row(fs, s, std::ptrdiff_t(c0), ni, buf);
+    std::copy(buf.rad.begin(), buf.rad.begin() + ni, b.rad[d].begin() + std::ptrdiff_t(c0));
+  }
+  if (f > 0) accumulate_row(b, c0 - sd, ni, 1.0, buf);
+  if (f < nd) accumulate_row(b, c0, ni, -1.0, buf);
+}
+
+// The i-faces of the row (j, k): the two end faces through face_flux (walls, boundaries), the
+// interior ones as a vectorised row. Cell i receives -F(i) and then +F(i + 1), the order of
+// the face-by-face loop.
+void face_row_along(Block& b, const FluidSettings& s, const FaceStencil& fs, int j, int k, FluxRow& buf) {
+  const int ni = b.ni;
+  const auto c0 = std::ptrdiff_t(b.cell(0, j, k));
+  FaceOut end[2] = {face_flux(b, s, 0, c0, 0, ni), face_flux(b, s, 0, c0 + ni, ni, ni)};
+  b.rad[0][std::size_t(c0)] = end[0].rad;
+  b.rad[0][std::size_t(c0 + ni)] = end[1].rad;
+  if (ni > 1) flux_row(fs, s, c0 + 1, ni - 1, buf);
+  std::copy(buf.rad.begin(), buf.rad.begin() + (ni - 1), b.rad[0].begin() + c0 + 1);
+  // Face i (i = 1..ni-1) sits at buf[i - 1].
+  double* __restrict rp = b.rp.data() + c0;
+  double* __restrict ru = b.ru.data() + c0;
+  double* __restrict rv = b.rv.data() + c0;
+  double* __restrict rw = b.rw.data() + c0;
+  for (int i = 0; i < ni; ++i) {
+    const std::size_t lo = std::size_t(i) - 1, hi = std::size_t(i);
+    const Q fl = i == 0 ? end[0].f : Q{buf.p[lo], buf.u[lo], buf.v[lo], buf.w[lo]};
+    const Q fr = i == ni - 1 ? end[1].f : Q{buf.p[hi], buf.u[hi], buf.v[hi], buf.w[hi]};
+    rp[i] = (rp[i] - fl.p) + fr.p;
+    ru[i] = (ru[i] - fl.u) + fr.u;
+    rv[i] = (rv[i] - fl.v) + fr.v;
+    rw[i] = (rw[i] - fl.w) + fr.w;
   }
 }
 
@@ -113,16 +238,19 @@ ResidualNorms compute_residual(Block& b, const FluidSettings& s, const TimeConte
           const std::size_t c = b.cell(i, j, k);
           b.rp[c] = b.ru[c] = b.rv[c] = b.rw[c] = 0;
         }
-    // i-faces and j-faces: lines in one k-plane touch only that plane.
+    // Faces in rows along i. i-faces and j-faces: rows in one k-plane touch only that plane;
+    // k-faces: rows at fixed j touch only that j.
+    FluxRow buf;
+    buf.resize(std::size_t(ni));
+    const FaceStencil fs0(b, 0), fs1(b, 1), fs2(b, 2);
 #pragma omp for schedule(static)
     for (int k = 0; k < nk; ++k) {
-      for (int j = 0; j < nj; ++j) face_line(b, s, 0, 0, j, k);
-      for (int i = 0; i < ni; ++i) face_line(b, s, 1, i, 0, k);
+      for (int j = 0; j < nj; ++j) face_row_along(b, s, fs0, j, k, buf);
+      for (int f = 0; f <= nj; ++f) face_row_across(b, s, fs1, 1, f, 0, k, buf);
     }
-    // k-faces: lines along k at fixed j touch only that j.
 #pragma omp for schedule(static)
     for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) face_line(b, s, 2, i, j, 0);
+      for (int f = 0; f <= nk; ++f) face_row_across(b, s, fs2, 2, f, j, 0, buf);
     // Cell terms: physical time (BDF), source, fortified-solution forcing.
     const double inv_dt = 1.0 / tc.dt;
     const bool has_src = !b.sp.empty();

@@ -15,7 +15,11 @@
 
 namespace flexfly::fluid {
 
-FluidSolver::FluidSolver(FluidSettings settings) : s_(std::move(settings)) {}
+FluidSolver::FluidSolver(FluidSettings settings)
+    : s_(std::move(settings)), krylov_(std::make_unique<KrylovWorkspace>()) {}
+FluidSolver::~FluidSolver() = default;
+FluidSolver::FluidSolver(FluidSolver&&) noexcept = default;
+FluidSolver& FluidSolver::operator=(FluidSolver&&) noexcept = default;
 
 int FluidSolver::add_block(const NodeBox& grid, const std::string& name) {
   Block b(name, grid.ni, grid.nj, grid.nk);
@@ -248,11 +252,13 @@ StepReport FluidSolver::relax(int max_iterations, double t_new) {
       // final sweep; the residual at the new state is the next iteration's.
       const double target = std::max(s_.residual_abs, s_.residual_drop * rep.residual0);
       const KrylovStep ks =
-          newton_krylov_step(blocks_, s_, tc, ctx, std::min(s_.krylov_dim, budget - 1), target);
+          newton_krylov_step(blocks_, s_, tc, ctx, std::min(s_.krylov_dim, budget - 1), target, *krylov_);
       work += std::max(ks.applications, 1);
       ++rep.newton_steps;
-      log::debug("fluid Newton-Krylov step {}: {} GMRES iterations, residual {:.3e}, linear estimate {:.3e}",
-                 rep.newton_steps, ks.applications - 1, res, ks.estimate);
+      log::debug(
+          "fluid Newton-Krylov step {}: {} GMRES iterations ({} re-orthogonalised), residual {:.3e}, linear "
+          "estimate {:.3e}",
+          rep.newton_steps, ks.applications - 1, krylov_->reorthogonalised, res, ks.estimate);
     } else {
       for (auto& b : blocks_) lusgs_update(b, s_, tc);
       ++work;

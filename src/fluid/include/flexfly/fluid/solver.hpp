@@ -3,6 +3,7 @@
 // (thesis 2.2.3, Eqs. 2.2-2.3): dual time stepping, BDF2 in physical time (BDF1 at the first
 // step), LU-SGS relaxation in pseudo-time with local pseudo-time steps.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ using SubiterationHook = std::function<void(int iteration)>;
 // blocks part of the Newton linearisation instead of a lagged source.
 using ReceiverUpdate = std::function<void()>;
 
+struct KrylovWorkspace;  // src/krylov.hpp
+
 struct StepReport {
   int step = 0;              // physical step number after the step (1 for the first)
   double time = 0;           // t(n+1)
@@ -48,6 +51,9 @@ struct StepReport {
 class FluidSolver {
 public:
   explicit FluidSolver(FluidSettings settings);
+  ~FluidSolver();
+  FluidSolver(FluidSolver&&) noexcept;
+  FluidSolver& operator=(FluidSolver&&) noexcept;
 
   // Add a block from its nodes; returns its index. Boundary conditions default to far field.
   int add_block(const NodeBox& grid, const std::string& name);
@@ -101,6 +107,7 @@ private:
   MotionFunction motion_;
   SubiterationHook hook_;
   ReceiverUpdate receivers_;
+  std::unique_ptr<KrylovWorkspace> krylov_;  // Newton-Krylov vectors, kept between steps
   double time_ = 0;
   int step_ = 0;
   bool initialised_ = false;
