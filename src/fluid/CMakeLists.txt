@@ -5,6 +5,7 @@ add_library(flexfly_fluid
   src/geometry.cpp
   src/boundary.cpp
   src/residual.cpp
+  src/lusgs.cpp
   src/krylov.cpp
   src/solver.cpp
   src/checkpoint.cpp
@@ -21,10 +22,10 @@ add_library(flexfly_fluid
   src/verify_cylinder100.cpp)
 target_include_directories(flexfly_fluid PUBLIC include PRIVATE src)
 target_link_libraries(flexfly_fluid PUBLIC flexfly_core PRIVATE flexfly_io flexfly_options)
-# The face-flux rows are vectorised (residual.cpp): sqrt setting errno, or a division that
+# The face-flux rows and the LU-SGS neighbour rows are vectorised: sqrt setting errno, or a division that
 # might trap in a branch of a select, would keep them scalar. Neither flag changes a result;
 # no FMA contraction, so that the AVX-512, AVX2 and baseline versions give the same bits.
-set_source_files_properties(src/residual.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(src/residual.cpp src/lusgs.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 flexfly_add_test(NAME fluid_tests SOURCES tests/kernels_test.cpp tests/solver_test.cpp
   LIBS flexfly_fluid LABELS unit)

@@ -4,6 +4,17 @@
 // branch-light, on plain doubles: they sit in the innermost loops.
 #include <cmath>
 
+// A row loop marked with this is compiled three times, for AVX-512, AVX2 and the x86-64
+// baseline; the loader picks the widest the CPU has (GCC function multi-versioning), so the
+// binary stays portable. The files that use it are built with -ffp-contract=off
+// (CMakeLists.txt): no FMA, so all three versions give the same bits. `flatten` inlines the
+// point kernels into each version.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define FLEXFLY_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), flatten))
+#else
+#define FLEXFLY_VECTOR_CLONES
+#endif
+
 namespace flexfly::fluid::kernel {
 
 struct Q {

@@ -133,13 +133,7 @@ void flux_row(const FaceStencil& stencil, const FluidSettings& s, std::ptrdiff_t
   }
 }
 
-// Compiled three times, for AVX-512, AVX2 and the x86-64 baseline; the loader picks the widest
-// the CPU has (GCC function multi-versioning), so the binary stays portable. The file is built
-// with -ffp-contract=off (CMakeLists.txt): no FMA, so all three give the same bits. `flatten`
-// inlines the row kernels into each.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx512f", "avx2", "default"), flatten))
-#endif
+FLEXFLY_VECTOR_CLONES
 void flux_row(const FaceStencil& fs, const FluidSettings& s, std::ptrdiff_t c0, int n, FluxRow& out) {
   if (s.first_order) flux_row<true, false>(fs, s, c0, n, out);
   else if (s.limiter) flux_row<false, true>(fs, s, c0, n, out);
@@ -300,109 +294,6 @@ ResidualNorms compute_residual(Block& b, const FluidSettings& s, const TimeConte
   n.cells = computed;
   n.finite = std::isfinite(sum_p) && std::isfinite(sum_u);
   return n;
-}
-
-namespace {
-inline Q load_d(const Block& b, std::size_t c) { return {b.dp[c], b.du[c], b.dv[c], b.dw[c]}; }
-}  // namespace
-
-void lusgs_solve(Block& b, const FluidSettings& s, const TimeContext& tc) {
-  const int ni = b.ni, nj = b.nj, nk = b.nk;
-  const double beta = s.beta;
-  const double tau_fac = 1.0 + 1.0 / s.cfl;
-  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
-  const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
-  const int nplanes = nj + nk - 1;
-#pragma omp parallel if (b.interior_cells() >= kParallelMinCells)
-  {
-    // Diagonal: local pseudo-time step V/dtau = sum(rad)/CFL, plus sum(rad), plus sigma V.
-#pragma omp for schedule(static)
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          const std::size_t c = b.cell(i, j, k);
-          double r = 0;
-          for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(st[d])];
-          b.diag[c] = r * tau_fac + b.sigma[c] * b.vol[c];
-        }
-    // Forward sweep: (D + L) dq* = -R.
-    for (int m = 0; m < nplanes; ++m) {
-      const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
-#pragma omp for schedule(static)
-      for (int j = jlo; j <= jhi; ++j) {
-        const int k = m - j;
-        const int idx[3] = {0, j, k};
-        for (int i = 0; i < ni; ++i) {
-          const std::size_t c = b.cell(i, j, k);
-          double hp = -b.rp[c], hu = -b.ru[c], hv = -b.rv[c], hw = -b.rw[c];
-          const int id[3] = {i, idx[1], idx[2]};
-          for (int d = 0; d < 3; ++d) {
-            if (id[d] == 0) continue;
-            const std::size_t nb = c - std::size_t(st[d]);
-            const Q dq = load_d(b, nb);
-            const Q J = kernel::jacobian_apply(load(b, std::ptrdiff_t(nb)), dq, b.sx[d][c], b.sy[d][c],
-                                               b.sz[d][c], b.wf[d][c], beta);
-            const double r = b.rad[d][c];
-            hp += 0.5 * J.p + r * dq.p;
-            hu += 0.5 * J.u + r * dq.u;
-            hv += 0.5 * J.v + r * dq.v;
-            hw += 0.5 * J.w + r * dq.w;
-          }
-          const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
-          b.dp[c] = hp / dpp;
-          b.du[c] = hu / duu;
-          b.dv[c] = hv / duu;
-          b.dw[c] = hw / duu;
-        }
-      }
-    }
-    // Backward sweep: (D + U) dq = D dq*.
-    for (int m = nplanes - 1; m >= 0; --m) {
-      const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
-#pragma omp for schedule(static)
-      for (int j = jhi; j >= jlo; --j) {
-        const int k = m - j;
-        for (int i = ni - 1; i >= 0; --i) {
-          const std::size_t c = b.cell(i, j, k);
-          double hp = 0, hu = 0, hv = 0, hw = 0;
-          const int id[3] = {i, j, k};
-          const int nn[3] = {ni, nj, nk};
-          for (int d = 0; d < 3; ++d) {
-            if (id[d] == nn[d] - 1) continue;
-            const std::size_t nb = c + std::size_t(st[d]);
-            const Q dq = load_d(b, nb);
-            const Q J = kernel::jacobian_apply(load(b, std::ptrdiff_t(nb)), dq, b.sx[d][nb],
-                                               b.sy[d][nb], b.sz[d][nb], b.wf[d][nb], beta);
-            const double r = b.rad[d][nb];
-            hp += 0.5 * J.p - r * dq.p;
-            hu += 0.5 * J.u - r * dq.u;
-            hv += 0.5 * J.v - r * dq.v;
-            hw += 0.5 * J.w - r * dq.w;
-          }
-          const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
-          b.dp[c] -= hp / dpp;
-          b.du[c] -= hu / duu;
-          b.dv[c] -= hv / duu;
-          b.dw[c] -= hw / duu;
-        }
-      }
-    }
-  }
-}
-
-void lusgs_update(Block& b, const FluidSettings& s, const TimeContext& tc) {
-  lusgs_solve(b, s, tc);
-  const int ni = b.ni, nj = b.nj, nk = b.nk;
-#pragma omp parallel for schedule(static) if (b.interior_cells() >= kParallelMinCells)
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const std::size_t c = b.cell(i, j, k);
-        b.p[c] += b.dp[c];
-        b.u[c] += b.du[c];
-        b.v[c] += b.dv[c];
-        b.w[c] += b.dw[c];
-      }
 }
 
 bool find_nonfinite(const Block& b, int& i, int& j, int& k) {

@@ -1,0 +1,161 @@
+// LU-SGS relaxation (Yoon & Jameson 1988) with a scalar diagonal per cell (docs/fluid.md,
+// "Pseudo-time relaxation"), swept over the hyperplanes j + k = m with rows along i.
+#include <algorithm>
+#include <vector>
+
+#include "kernels.hpp"
+#include "residual.hpp"
+
+namespace flexfly::fluid {
+namespace {
+
+using kernel::Q;
+
+// Off-diagonal term of one neighbour: t = A(q_nb) dq_nb / 2 + sign r dq_nb, for a row of n cells
+// c0 + i whose neighbour is c0 + i + nb, with the face metrics and radii at c0 + i + mo.
+// Branch-free on raw pointers: the j and k neighbours of a row lie on a hyperplane already
+// swept, so this part of the sweep vectorises; only the i recurrence stays scalar.
+struct RowTerms {
+  std::vector<double> p, u, v, w;
+  void resize(std::size_t n) {
+    for (auto* a : {&p, &u, &v, &w}) a->resize(n);
+  }
+};
+
+FLEXFLY_VECTOR_CLONES
+void neighbour_row(const Block& b, int d, std::size_t c0, int n, std::ptrdiff_t nb, std::ptrdiff_t mo,
+                   double sign, double beta, RowTerms& t) {
+  const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data();
+  const double *DP = b.dp.data(), *DU = b.du.data(), *DV = b.dv.data(), *DW = b.dw.data();
+  const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();
+  const double* RAD = b.rad[d].data();
+  double* __restrict tp = t.p.data();
+  double* __restrict tu = t.u.data();
+  double* __restrict tv = t.v.data();
+  double* __restrict tw = t.w.data();
+  for (int i = 0; i < n; ++i) {
+    const auto c = std::ptrdiff_t(c0) + i, o = c + nb, m = c + mo;
+    const Q dq{DP[o], DU[o], DV[o], DW[o]};
+    const Q J = kernel::jacobian_apply({P[o], U[o], V[o], W[o]}, dq, SX[m], SY[m], SZ[m], WF[m], beta);
+    const double r = sign * RAD[m];
+    tp[i] = 0.5 * J.p + r * dq.p;
+    tu[i] = 0.5 * J.u + r * dq.u;
+    tv[i] = 0.5 * J.v + r * dq.v;
+    tw[i] = 0.5 * J.w + r * dq.w;
+  }
+}
+
+inline Q load(const Block& b, std::size_t c) { return {b.p[c], b.u[c], b.v[c], b.w[c]}; }
+inline Q load_d(const Block& b, std::size_t c) { return {b.dp[c], b.du[c], b.dv[c], b.dw[c]}; }
+
+}  // namespace
+
+void lusgs_solve(Block& b, const FluidSettings& s, const TimeContext& tc) {
+  const int ni = b.ni, nj = b.nj, nk = b.nk;
+  const double beta = s.beta;
+  const double tau_fac = 1.0 + 1.0 / s.cfl;
+  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
+  const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
+  const int nplanes = nj + nk - 1;
+#pragma omp parallel if (b.interior_cells() >= kParallelMinCells)
+  {
+    // Diagonal: local pseudo-time step V/dtau = sum(rad)/CFL, plus sum(rad), plus sigma V.
+#pragma omp for schedule(static)
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < nj; ++j)
+        for (int i = 0; i < ni; ++i) {
+          const std::size_t c = b.cell(i, j, k);
+          double r = 0;
+          for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(st[d])];
+          b.diag[c] = r * tau_fac + b.sigma[c] * b.vol[c];
+        }
+    // Terms of the j and k neighbours of a row (where the row has them); the cell sums
+    // add them after the i neighbour, in the order d = 0, 1, 2 of a cell-by-cell sweep.
+    RowTerms t1, t2;
+    t1.resize(std::size_t(ni));
+    t2.resize(std::size_t(ni));
+    // Forward sweep: (D + L) dq* = -R.
+    for (int m = 0; m < nplanes; ++m) {
+      const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
+#pragma omp for schedule(static)
+      for (int j = jlo; j <= jhi; ++j) {
+        const int k = m - j;
+        const std::size_t c0 = b.cell(0, j, k);
+        if (j > 0) neighbour_row(b, 1, c0, ni, -st[1], 0, 1.0, beta, t1);
+        if (k > 0) neighbour_row(b, 2, c0, ni, -st[2], 0, 1.0, beta, t2);
+        for (int i = 0; i < ni; ++i) {
+          const std::size_t c = c0 + std::size_t(i);
+          double hp = -b.rp[c], hu = -b.ru[c], hv = -b.rv[c], hw = -b.rw[c];
+          if (i > 0) {
+            const std::size_t nb = c - 1;
+            const Q dq = load_d(b, nb);
+            const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][c], b.sy[0][c], b.sz[0][c], b.wf[0][c], beta);
+            const double r = b.rad[0][c];
+            hp += 0.5 * J.p + r * dq.p;
+            hu += 0.5 * J.u + r * dq.u;
+            hv += 0.5 * J.v + r * dq.v;
+            hw += 0.5 * J.w + r * dq.w;
+          }
+          const auto a = std::size_t(i);
+          if (j > 0) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
+          if (k > 0) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
+          const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
+          b.dp[c] = hp / dpp;
+          b.du[c] = hu / duu;
+          b.dv[c] = hv / duu;
+          b.dw[c] = hw / duu;
+        }
+      }
+    }
+    // Backward sweep: (D + U) dq = D dq*.
+    for (int m = nplanes - 1; m >= 0; --m) {
+      const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
+#pragma omp for schedule(static)
+      for (int j = jhi; j >= jlo; --j) {
+        const int k = m - j;
+        const std::size_t c0 = b.cell(0, j, k);
+        if (j < nj - 1) neighbour_row(b, 1, c0, ni, st[1], st[1], -1.0, beta, t1);
+        if (k < nk - 1) neighbour_row(b, 2, c0, ni, st[2], st[2], -1.0, beta, t2);
+        for (int i = ni - 1; i >= 0; --i) {
+          const std::size_t c = c0 + std::size_t(i);
+          double hp = 0, hu = 0, hv = 0, hw = 0;
+          if (i < ni - 1) {
+            const std::size_t nb = c + 1;
+            const Q dq = load_d(b, nb);
+            const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][nb], b.sy[0][nb], b.sz[0][nb], b.wf[0][nb], beta);
+            const double r = b.rad[0][nb];
+            hp += 0.5 * J.p - r * dq.p;
+            hu += 0.5 * J.u - r * dq.u;
+            hv += 0.5 * J.v - r * dq.v;
+            hw += 0.5 * J.w - r * dq.w;
+          }
+          const auto a = std::size_t(i);
+          if (j < nj - 1) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
+          if (k < nk - 1) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
+          const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
+          b.dp[c] -= hp / dpp;
+          b.du[c] -= hu / duu;
+          b.dv[c] -= hv / duu;
+          b.dw[c] -= hw / duu;
+        }
+      }
+    }
+  }
+}
+
+void lusgs_update(Block& b, const FluidSettings& s, const TimeContext& tc) {
+  lusgs_solve(b, s, tc);
+  const int ni = b.ni, nj = b.nj, nk = b.nk;
+#pragma omp parallel for schedule(static) if (b.interior_cells() >= kParallelMinCells)
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t c = b.cell(i, j, k);
+        b.p[c] += b.dp[c];
+        b.u[c] += b.du[c];
+        b.v[c] += b.dv[c];
+        b.w[c] += b.dw[c];
+      }
+}
+
+}  // namespace flexfly::fluid
