@@ -154,17 +154,9 @@ inline void accumulate_row(Block& b, std::size_t c0, int n, double sign, const F
   }
 }
 
-inline void accumulate(Block& b, std::ptrdiff_t c, double sign, const Q& f) {
-  const auto u = std::size_t(c);
-  b.rp[u] += sign * f.p;
-  b.ru[u] += sign * f.u;
-  b.rv[u] += sign * f.v;
-  b.rw[u] += sign * f.w;
-}
-
-// The faces of direction d at face index f (0..n(d)) on the row along i at (a1, a2) in the two
-// other directions: into the residuals of their left (+F) and right (-F) cells. A row of wall
-// faces goes through face_flux one face at a time.
+// The faces of direction d (1: j, 2: k) at face index f (0..n(d)) on the row along i at k
+// (d = 1) or j (d = 2): into the residuals of their left (+F) and right (-F) cells. A row of
+// wall faces goes through face_flux one face at a time.
 void face_row_across(Block& b, const FluidSettings& s, const FaceStencil& fs, int d, int f, int j, int k,
                      FluxRow& buf) {
   const int nd = b.n(d), ni = b.ni;
