@@ -103,6 +103,7 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
   fs.residual_drop = s.residual_drop;
   fs.residual_abs = 1e-12;
   fs.krylov_dim = s.krylov_dim;
+  fs.coarse_levels = s.coarse_levels;
   fs.extrapolate = s.extrapolate;
   if (!s.output_dir.empty()) fs.failure_dir = s.output_dir;
   OversetFlowSettings os;

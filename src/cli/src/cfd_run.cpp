@@ -94,6 +94,7 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   s.max_subiterations = int(c.integer("cfd.subiterations"));
   s.residual_drop = c.real("cfd.residual_drop");
   s.krylov_dim = int(c.integer("cfd.krylov_dim"));
+  s.coarse_levels = int(c.integer("cfd.coarse_levels"));
   s.interpolation = c.string("cfd.interpolation") == "triquadratic" ? overset::Interpolation::triquadratic
                                                                      : overset::Interpolation::trilinear;
   s.overlap_layers = int(c.integer("cfd.overlap_layers"));
@@ -150,6 +151,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   j["overlap_layers"] = c.integer("cfd.overlap_layers");
   j["coupling"] = c.string("cfd.coupling");
   j["extrapolate"] = c.boolean("cfd.extrapolate");
+  j["coarse_levels"] = c.integer("cfd.coarse_levels");
+  j["dt"] = s.dt;
   j["cells"] = {{"wing", res.wing_cells}, {"background", res.background_cells}};
   j["Re"] = sc.reynolds();
   j["steps"] = res.steps;

@@ -29,6 +29,11 @@ void add_cfd_keys(io::Schema& s) {
             "> 0: Newton-Krylov pseudo-time solver, GMRES of this dimension preconditioned by LU-SGS "
             "(docs/fluid.md); 0: plain LU-SGS sub-iterations.")
       .range(0, 1000);
+  s.integer("cfd.coarse_levels", 0, "-",
+            "With krylov_dim > 0: levels of 2x2x2-agglomerated cells in the coarse-grid correction "
+            "of the GMRES preconditioner (a V-cycle before the LU-SGS sweep, docs/fluid.md); 0: the "
+            "LU-SGS sweep alone.")
+      .range(0, 20);
   s.boolean("cfd.extrapolate", false,
             "Start every step's sub-iterations from the linear extrapolation 2 q(n) - q(n-1) of the "
             "two earlier steps instead of q(n). Only with well-converged steps: at 30 sub-iterations "

@@ -171,6 +171,9 @@ KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s
   // The preconditioner is frozen at q0: its spectral radii are restored before every sweep.
   ws.rad0.resize(blocks.size());
   for (std::size_t n = 0; n < blocks.size(); ++n) ws.rad0[n] = blocks[n].rad;
+  ws.coarse.resize(s.coarse_levels > 0 ? blocks.size() : 0);
+  for (std::size_t n = 0; n < ws.coarse.size(); ++n)
+    build_coarse_hierarchy(blocks[n], s, tc, s.coarse_levels, ws.coarse[n]);
   const double qnorm = std::sqrt(dot(q0, q0, ws.partial));
 
   auto set_state = [&](const Vec* zz, double eps) {
@@ -192,7 +195,8 @@ KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s
     });
     for (std::size_t n = 0; n < blocks.size(); ++n) {
       blocks[n].rad = ws.rad0[n];
-      lusgs_solve(blocks[n], s, tc);
+      if (ws.coarse.empty()) lusgs_solve(blocks[n], s, tc);
+      else multilevel_solve(blocks[n], s, tc, ws.coarse[n]);
     }
     for_cells(blocks, lay, [&](Block& b, std::size_t c, std::size_t e) {
       zz[4 * e] = b.dp[c];

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "boundary.hpp"
+#include "coarse_correction.hpp"
 #include "residual.hpp"
 
 namespace flexfly::fluid {
@@ -20,6 +21,7 @@ struct KrylovWorkspace {
   std::vector<double> wgt, ptd, q0, f0, z, w;
   std::vector<std::vector<double>> basis;
   std::vector<std::array<std::vector<double>, 3>> rad0;
+  std::vector<CoarseHierarchy> coarse;  // per block, when FluidSettings::coarse_levels > 0
   std::vector<double> partial;  // chunk partial sums of the fused dot products
   int reorthogonalised = 0;     // Gram-Schmidt second passes in the last step (diagnostics)
 };

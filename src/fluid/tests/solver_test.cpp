@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <cstdio>
 #include <omp.h>
 
 #include <algorithm>
@@ -302,14 +303,18 @@ TEST(FluidSolver, TwoBlockInterfaceMatchesSingleBlock) {
 // OpenMP: the residual loops and the hyperplane LU-SGS sweeps give the same result on one and
 // two threads, bit for bit (no races, no order dependence).
 TEST(FluidSolver, TwoThreadsBitIdentical) {
-  for (const int krylov : {0, 3}) {
-  auto run = [krylov](int threads) {
+  // (krylov_dim, coarse_levels): plain LU-SGS, Newton-Krylov, Newton-Krylov with the
+  // coarse-grid correction in the preconditioner.
+  for (const auto& config : {std::pair{0, 0}, std::pair{3, 0}, std::pair{3, 3}}) {
+  const int krylov = config.first, levels = config.second;
+  auto run = [krylov, levels](int threads) {
     omp_set_num_threads(threads);
     FluidSettings s;
     s.reynolds = 200;
     s.dt = 0.05;
     // Newton-Krylov: one Newton step of 3 GMRES iterations (chunked, ordered dot products).
     s.krylov_dim = krylov;
+    s.coarse_levels = levels;
     s.max_subiterations = krylov > 0 ? krylov + 1 : 1;
     s.residual_drop = 1e-30;
     s.residual_abs = 0;
@@ -329,8 +334,67 @@ TEST(FluidSolver, TwoThreadsBitIdentical) {
   ASSERT_EQ(a.size(), b.size());
   std::size_t differ = 0;
   for (std::size_t m = 0; m < a.size(); ++m) differ += a[m] != b[m];
-  EXPECT_EQ(differ, 0u) << "krylov_dim " << krylov;
+  EXPECT_EQ(differ, 0u) << "krylov_dim " << krylov << ", coarse_levels " << levels;
   }
+}
+
+// The coarse-grid correction changes the preconditioner, not the discrete solution: one BDF2
+// step of a Taylor-Green vortex on a 64 x 64 slab (periodic in x, walls in y), converged 1e-12 below
+// the first residual with and without it, gives the same state; with it GMRES needs fewer
+// iterations (the smooth pressure error is what one LU-SGS sweep leaves, and the reason the
+// correction exists).
+TEST(FluidSolver, CoarseCorrectionKeepsTheSolutionInFewerIterations) {
+  const int n = 64;
+  auto run = [n](int levels, int& work) {
+    FluidSettings s;
+    s.reynolds = 100;
+    s.dt = 0.05;
+    s.beta = 5;
+    s.cfl = 1e3;
+    s.krylov_dim = 30;
+    s.coarse_levels = levels;
+    s.max_subiterations = 5000;
+    s.residual_drop = 1e-12;
+    s.residual_abs = 0;
+    FluidSolver solver(s);
+    const double L = 2 * M_PI;
+    solver.add_block(cartesian_grid(n, n, 1, Vec3::Zero(), Vec3(L, L, L / n)), "tg");
+    solver.set_periodic(0, 0);
+    solver.set_periodic(0, 2);
+    BoundaryCondition wall;
+    wall.type = BcType::wall;
+    solver.set_bc(0, jmin, wall);
+    solver.set_bc(0, jmax, wall);
+    solver.initialise([](const Vec3& x) {
+      return State{-0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())), -std::cos(x.x()) * std::sin(x.y()),
+                   std::sin(x.x()) * std::cos(x.y()), 0.0};
+    });
+    const StepReport r = solver.step();
+    EXPECT_TRUE(r.converged) << "coarse_levels " << levels;
+    work = r.subiterations;
+    return solver.block(0);
+  };
+  int plain = 0, corrected = 0;
+  const Block a = run(0, plain), b = run(4, corrected);
+  // No boundary fixes the pressure level: compare p minus its mean.
+  double pa = 0, pb = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      pa += a.p[a.cell(i, j, 0)] / (n * n);
+      pb += b.p[b.cell(i, j, 0)] / (n * n);
+    }
+  double du = 0, dp = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::size_t c = a.cell(i, j, 0);
+      du = std::max({du, std::abs(a.u[c] - b.u[c]), std::abs(a.v[c] - b.v[c])});
+      dp = std::max(dp, std::abs((a.p[c] - pa) - (b.p[c] - pb)));
+    }
+  EXPECT_LT(du, 1e-8);
+  EXPECT_LT(dp, 1e-8);
+  EXPECT_LT(corrected, plain) << "work units with / without the correction";
+  std::printf("Taylor-Green 64^2, one BDF2 step to 1e-12: %d work units with the coarse correction, %d without\n",
+              corrected, plain);
 }
 
 // Newton-Krylov converges to the same discrete solution as plain LU-SGS (same residual), in

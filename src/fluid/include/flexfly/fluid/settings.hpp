@@ -26,6 +26,10 @@ struct FluidSettings {
   // many iterations per Newton step, right-preconditioned by one LU-SGS sweep (docs/fluid.md);
   // 0: plain LU-SGS. Either way max_subiterations caps the LU-SGS sweeps (+ residuals) per step.
   int krylov_dim = 0;
+  // With krylov_dim > 0: agglomerated coarse levels (2x2x2 per level) of the GMRES
+  // preconditioner's coarse-grid correction before the LU-SGS sweep (docs/fluid.md,
+  // "Coarse-grid correction"); 0: the LU-SGS sweep alone.
+  int coarse_levels = 0;
   // Start the sub-iterations of a step from the linear extrapolation 2 q(n) - q(n-1) of the
   // computed cells (iblank 1) instead of q(n): the Newton step then only has to correct an
   // O(dt^2) error instead of the O(dt) change of the step.

@@ -1,0 +1,362 @@
+#include "coarse_correction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "flexfly/core/error.hpp"
+#include "kernels.hpp"
+
+namespace flexfly::fluid {
+namespace {
+
+using M4 = std::array<double, 16>;  // row-major 4x4
+
+// The coupling of a cell to its neighbour nb across a face with outward area vector S and grid
+// flux wf: 0.5 A(q_nb, S) - r I, the off-diagonal block of the LU-SGS operator (lusgs.cpp).
+// A(q, S) = dF/dq of the flux (beta Theta, u U + Sx p, ...), Theta = S.u, U = Theta - wf.
+M4 neighbour_block(const kernel::Q& q, double sx, double sy, double sz, double wf, double r, double beta) {
+  const double U = sx * q.u + sy * q.v + sz * q.w - wf;
+  const M4 a{0,  beta * sx,       beta * sy,       beta * sz,         //
+             sx, U + q.u * sx,    q.u * sy,        q.u * sz,          //
+             sy, q.v * sx,        U + q.v * sy,    q.v * sz,          //
+             sz, q.w * sx,        q.w * sy,        U + q.w * sz};
+  M4 m;
+  for (int n = 0; n < 16; ++n) m[std::size_t(n)] = 0.5 * a[std::size_t(n)];
+  for (int n = 0; n < 4; ++n) m[std::size_t(5 * n)] -= r;
+  return m;
+}
+
+void add_to(double* dst, const M4& m) {
+  for (std::size_t n = 0; n < 16; ++n) dst[n] += m[n];
+}
+void add_to(double* dst, const double* m) {
+  for (std::size_t n = 0; n < 16; ++n) dst[n] += m[n];
+}
+
+// y -= M x (4x4 block times 4-vector).
+inline void sub_mul(const double* m, const double* x, double* y) {
+  for (int r = 0; r < 4; ++r)
+    y[r] -= m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3] * x[3];
+}
+inline void mul(const double* m, const double* x, double* y) {
+  for (int r = 0; r < 4; ++r) y[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3] * x[3];
+}
+
+// Inverse by Gauss-Jordan elimination with partial pivoting.
+bool invert(const double* a, double* inv) {
+  double m[4][8];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      m[r][c] = a[4 * r + c];
+      m[r][c + 4] = r == c ? 1.0 : 0.0;
+    }
+  for (int c = 0; c < 4; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::abs(m[r][c]) > std::abs(m[piv][c])) piv = r;
+    if (!(std::abs(m[piv][c]) > 0)) return false;
+    if (piv != c)
+      for (int k = 0; k < 8; ++k) std::swap(m[c][k], m[piv][k]);
+    const double ip = 1.0 / m[c][c];
+    for (int k = 0; k < 8; ++k) m[c][k] *= ip;
+    for (int r = 0; r < 4; ++r) {
+      if (r == c || m[r][c] == 0) continue;
+      const double f = m[r][c];
+      for (int k = 0; k < 8; ++k) m[r][k] -= f * m[c][k];
+    }
+  }
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) inv[4 * r + c] = m[r][c + 4];
+  return true;
+}
+
+// Sizes level l for the agglomerates of an ni x nj x nk box and zeroes its blocks; the arrays
+// keep their memory from step to step (fresh pages cost more than the build).
+void reset_level(CoarseLevel& l, int ni, int nj, int nk) {
+  l.ni = (ni + 1) / 2;
+  l.nj = (nj + 1) / 2;
+  l.nk = (nk + 1) / 2;
+  const std::size_t n = l.cells();
+  l.diag.assign(16 * n, 0.0);
+  l.diag_inv.resize(16 * n);
+  for (auto& o : l.off) o.assign(16 * n, 0.0);
+  l.r.resize(4 * n);
+  l.e.resize(4 * n);
+  l.t.resize(4 * n);
+}
+
+void invert_diagonal(CoarseLevel& l, int level) {
+  const auto n = std::ptrdiff_t(l.cells());
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad) if (n >= std::ptrdiff_t(kParallelMinCells))
+  for (std::ptrdiff_t c = 0; c < n; ++c)
+    if (!invert(&l.diag[16 * std::size_t(c)], &l.diag_inv[16 * std::size_t(c)])) ++bad;
+  if (bad > 0)
+    throw SolverError(fmt::format("fluid: coarse level {}: {} singular diagonal blocks", level, bad));
+}
+
+// Scalar diagonal of LU-SGS at cell c (as in lusgs_solve).
+double lusgs_diagonal(const Block& b, std::size_t c, double tau_fac) {
+  double r = 0;
+  for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(b.stride(d))];
+  return r * tau_fac + b.sigma[c] * b.vol[c];
+}
+
+// Fine-level coupling of cell c (index idx along d) to its neighbour in direction d, side s;
+// false where the neighbour is outside the block (LU-SGS leaves those out).
+bool fine_neighbour(const Block& b, std::size_t c, int idx, int d, int s, double beta, M4& m) {
+  const std::ptrdiff_t st = b.stride(d);
+  if (s == 0 ? idx == 0 : idx == b.n(d) - 1) return false;
+  const std::size_t nb = s == 0 ? c - std::size_t(st) : c + std::size_t(st);
+  const std::size_t f = s == 0 ? c : nb;  // face between c and nb
+  const double sg = s == 0 ? -1.0 : 1.0;  // outward from c
+  m = neighbour_block({b.p[nb], b.u[nb], b.v[nb], b.w[nb]}, sg * b.sx[d][f], sg * b.sy[d][f], sg * b.sz[d][f],
+                      sg * b.wf[d][f], b.rad[d][f], beta);
+  return true;
+}
+
+// Level 0 from the block's cells: each coarse cell sums the rows of its children, so every
+// face's two blocks are computed once and threads write disjoint coarse cells.
+void build_first_level(const Block& b, const FluidSettings& s, const TimeContext& tc, CoarseLevel& l) {
+  const double tau_fac = 1.0 + 1.0 / s.cfl;
+  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
+#pragma omp parallel for schedule(static) if (b.interior_cells() >= kParallelMinCells)
+  for (int K = 0; K < l.nk; ++K)
+    for (int J = 0; J < l.nj; ++J)
+      for (int I = 0; I < l.ni; ++I) {
+        const std::size_t C = l.index(I, J, K);
+        double* dg = &l.diag[16 * C];
+        for (int k = 2 * K; k < std::min(2 * K + 2, b.nk); ++k)
+          for (int j = 2 * J; j < std::min(2 * J + 2, b.nj); ++j)
+            for (int i = 2 * I; i < std::min(2 * I + 2, b.ni); ++i) {
+              const std::size_t c = b.cell(i, j, k);
+              const double dd = lusgs_diagonal(b, c, tau_fac);
+              dg[0] += dd;
+              for (int n = 1; n < 4; ++n) dg[5 * n] += dd + time_fac * b.vol[c];
+              const int idx[3] = {i, j, k}, IDX[3] = {I, J, K};
+              for (int d = 0; d < 3; ++d)
+                for (int sd = 0; sd < 2; ++sd) {
+                  M4 m;
+                  if (!fine_neighbour(b, c, idx[d], d, sd, s.beta, m)) continue;
+                  const int nbi = idx[d] + (sd == 0 ? -1 : 1);
+                  if (nbi / 2 == IDX[d]) add_to(dg, m);
+                  else add_to(&l.off[std::size_t(2 * d + sd)][16 * C], m);
+                }
+            }
+      }
+}
+
+// Level from the level below, the same way.
+void build_next_level(const CoarseLevel& f, CoarseLevel& l) {
+#pragma omp parallel for schedule(static) if (f.cells() >= kParallelMinCells)
+  for (int K = 0; K < l.nk; ++K)
+    for (int J = 0; J < l.nj; ++J)
+      for (int I = 0; I < l.ni; ++I) {
+        const std::size_t C = l.index(I, J, K);
+        double* dg = &l.diag[16 * C];
+        for (int k = 2 * K; k < std::min(2 * K + 2, f.nk); ++k)
+          for (int j = 2 * J; j < std::min(2 * J + 2, f.nj); ++j)
+            for (int i = 2 * I; i < std::min(2 * I + 2, f.ni); ++i) {
+              const std::size_t c = f.index(i, j, k);
+              add_to(dg, &f.diag[16 * c]);
+              const int idx[3] = {i, j, k}, IDX[3] = {I, J, K}, n[3] = {f.ni, f.nj, f.nk};
+              for (int d = 0; d < 3; ++d)
+                for (int sd = 0; sd < 2; ++sd) {
+                  const int nbi = idx[d] + (sd == 0 ? -1 : 1);
+                  if (nbi < 0 || nbi >= n[d]) continue;
+                  const double* m = &f.off[std::size_t(2 * d + sd)][16 * c];
+                  if (nbi / 2 == IDX[d]) add_to(dg, m);
+                  else add_to(&l.off[std::size_t(2 * d + sd)][16 * C], m);
+                }
+            }
+      }
+}
+
+// t = r - A e at cell (i, j, k) of a level.
+inline void cell_residual(const CoarseLevel& l, int i, int j, int k, bool with_diag, double* t) {
+  const std::size_t c = l.index(i, j, k);
+  for (int q = 0; q < 4; ++q) t[q] = l.r[4 * c + std::size_t(q)];
+  if (with_diag) sub_mul(&l.diag[16 * c], &l.e[4 * c], t);
+  const int idx[3] = {i, j, k}, n[3] = {l.ni, l.nj, l.nk};
+  const std::size_t st[3] = {1, std::size_t(l.ni), std::size_t(l.ni) * std::size_t(l.nj)};
+  for (int d = 0; d < 3; ++d) {
+    if (idx[d] > 0) sub_mul(&l.off[std::size_t(2 * d)][16 * c], &l.e[4 * (c - st[d])], t);
+    if (idx[d] < n[d] - 1) sub_mul(&l.off[std::size_t(2 * d + 1)][16 * c], &l.e[4 * (c + st[d])], t);
+  }
+}
+
+// One symmetric block Gauss-Seidel sweep (forward, then backward) on A e = r, in place.
+// Sequential: the levels are 8 times smaller than the block or less.
+void sgs_sweep(CoarseLevel& l) {
+  double t[4];
+  for (int k = 0; k < l.nk; ++k)
+    for (int j = 0; j < l.nj; ++j)
+      for (int i = 0; i < l.ni; ++i) {
+        cell_residual(l, i, j, k, false, t);
+        const std::size_t c = l.index(i, j, k);
+        mul(&l.diag_inv[16 * c], t, &l.e[4 * c]);
+      }
+  for (int k = l.nk - 1; k >= 0; --k)
+    for (int j = l.nj - 1; j >= 0; --j)
+      for (int i = l.ni - 1; i >= 0; --i) {
+        cell_residual(l, i, j, k, false, t);
+        const std::size_t c = l.index(i, j, k);
+        mul(&l.diag_inv[16 * c], t, &l.e[4 * c]);
+      }
+}
+
+constexpr int kCoarsestSweeps = 4;
+constexpr int kPreSweeps = 0, kPostSweeps = 1;
+
+// V-cycle from level n down: e_n ~= A_n^-1 r_n (one sweep before and after the coarser
+// correction, kCoarsestSweeps on the coarsest level).
+void v_cycle(std::vector<CoarseLevel>& levels, std::size_t n) {
+  CoarseLevel& l = levels[n];
+  std::fill(l.e.begin(), l.e.end(), 0.0);
+  if (n + 1 == levels.size()) {
+    for (int it = 0; it < kCoarsestSweeps; ++it) sgs_sweep(l);
+    return;
+  }
+  for (int it = 0; it < kPreSweeps; ++it) sgs_sweep(l);
+  CoarseLevel& c = levels[n + 1];
+  std::fill(c.r.begin(), c.r.end(), 0.0);
+  for (int k = 0; k < l.nk; ++k)
+    for (int j = 0; j < l.nj; ++j)
+      for (int i = 0; i < l.ni; ++i) {
+        double t[4];
+        if (kPreSweeps > 0) cell_residual(l, i, j, k, true, t);
+        else std::copy_n(&l.r[4 * l.index(i, j, k)], 4, t);  // e = 0
+        double* rc = &c.r[4 * c.index(i / 2, j / 2, k / 2)];
+        for (int q = 0; q < 4; ++q) rc[q] += t[q];
+      }
+  v_cycle(levels, n + 1);
+  for (int k = 0; k < l.nk; ++k)
+    for (int j = 0; j < l.nj; ++j)
+      for (int i = 0; i < l.ni; ++i) {
+        const double* ec = &c.e[4 * c.index(i / 2, j / 2, k / 2)];
+        double* e = &l.e[4 * l.index(i, j, k)];
+        for (int q = 0; q < 4; ++q) e[q] += ec[q];
+      }
+  for (int it = 0; it < kPostSweeps; ++it) sgs_sweep(l);
+}
+
+// R += A1 z along a row of n cells from c0, A1 the operator of LU-SGS. Neighbours outside the
+// block hold z = 0 (ghost cells), so their terms vanish without a test and the loop vectorises.
+FLEXFLY_VECTOR_CLONES
+void add_operator_row(Block& b, const CoarseHierarchy& h, std::size_t c0, int n, double beta, double tau_fac,
+                      double time_fac) {
+  const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data(), *VOL = b.vol.data();
+  const double *SIG = b.sigma.data(), *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
+  double* __restrict rp = b.rp.data();
+  double* __restrict ru = b.ru.data();
+  double* __restrict rv = b.rv.data();
+  double* __restrict rw = b.rw.data();
+  const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
+  for (int i = 0; i < n; ++i) {
+    const auto c = std::ptrdiff_t(c0) + i;
+    double rsum = 0;
+    for (int d = 0; d < 3; ++d) rsum += b.rad[d][std::size_t(c)] + b.rad[d][std::size_t(c + st[d])];
+    const double dd = rsum * tau_fac + SIG[c] * VOL[c], dm = dd + time_fac * VOL[c];
+    double ap = dd * ZP[c], au = dm * ZU[c], av = dm * ZV[c], aw = dm * ZW[c];
+    for (int d = 0; d < 3; ++d) {
+      const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();
+      const double* RAD = b.rad[d].data();
+      for (int sd = 0; sd < 2; ++sd) {
+        const std::ptrdiff_t nb = sd == 0 ? c - st[d] : c + st[d], f = sd == 0 ? c : nb;
+        const double sg = sd == 0 ? -0.5 : 0.5, r = RAD[f];
+        const kernel::Q z{ZP[nb], ZU[nb], ZV[nb], ZW[nb]};
+        const kernel::Q J = kernel::jacobian_apply({P[nb], U[nb], V[nb], W[nb]}, z, SX[f], SY[f], SZ[f], WF[f], beta);
+        ap += sg * J.p - r * z.p;
+        au += sg * J.u - r * z.u;
+        av += sg * J.v - r * z.v;
+        aw += sg * J.w - r * z.w;
+      }
+    }
+    rp[c] += ap;
+    ru[c] += au;
+    rv[c] += av;
+    rw[c] += aw;
+  }
+}
+
+}  // namespace
+
+void build_coarse_hierarchy(const Block& b, const FluidSettings& s, const TimeContext& tc, int nlevels,
+                            CoarseHierarchy& h) {
+  if (nlevels < 1) {
+    h.levels.clear();
+    return;
+  }
+  // A level of fewer than 64 cells is the coarsest: smaller ones gain nothing on 4 sweeps.
+  std::size_t n = 1;
+  for (int ni = b.ni, nj = b.nj, nk = b.nk; int(n) < nlevels; ++n) {
+    ni = (ni + 1) / 2, nj = (nj + 1) / 2, nk = (nk + 1) / 2;
+    if (std::size_t(ni) * std::size_t(nj) * std::size_t(nk) < 64) break;
+  }
+  h.levels.resize(n);
+  reset_level(h.levels[0], b.ni, b.nj, b.nk);
+  build_first_level(b, s, tc, h.levels[0]);
+  invert_diagonal(h.levels[0], 0);
+  for (std::size_t l = 1; l < n; ++l) {
+    reset_level(h.levels[l], h.levels[l - 1].ni, h.levels[l - 1].nj, h.levels[l - 1].nk);
+    build_next_level(h.levels[l - 1], h.levels[l]);
+    invert_diagonal(h.levels[l], int(l));
+  }
+  const std::size_t ne = b.cells_ext();
+  // Zero on the ghost cells: the operator rows below read them without a boundary test.
+  for (auto* z : {&h.zp, &h.zu, &h.zv, &h.zw}) z->assign(ne, 0.0);
+}
+
+void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h) {
+  if (h.levels.empty()) {
+    lusgs_solve(b, s, tc);
+    return;
+  }
+  const int ni = b.ni, nj = b.nj, nk = b.nk;
+  // Restriction of the right-hand side -R (sum over the children).
+  CoarseLevel& l0 = h.levels[0];
+  std::fill(l0.r.begin(), l0.r.end(), 0.0);
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t c = b.cell(i, j, k);
+        double* r = &l0.r[4 * l0.index(i / 2, j / 2, k / 2)];
+        r[0] -= b.rp[c];
+        r[1] -= b.ru[c];
+        r[2] -= b.rv[c];
+        r[3] -= b.rw[c];
+      }
+  v_cycle(h.levels, 0);
+  // Prolongation z = P e, and the residual left to LU-SGS: -(b - A1 z) = R + A1 z.
+  const double tau_fac = 1.0 + 1.0 / s.cfl;
+  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
+  const bool par = b.interior_cells() >= kParallelMinCells;
+#pragma omp parallel for schedule(static) if (par)
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t c = b.cell(i, j, k);
+        const double* e = &l0.e[4 * l0.index(i / 2, j / 2, k / 2)];
+        h.zp[c] = e[0];
+        h.zu[c] = e[1];
+        h.zv[c] = e[2];
+        h.zw[c] = e[3];
+      }
+#pragma omp parallel for schedule(static) if (par)
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j) add_operator_row(b, h, b.cell(0, j, k), ni, s.beta, tau_fac, time_fac);
+  lusgs_solve(b, s, tc);
+#pragma omp parallel for schedule(static) if (par)
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t c = b.cell(i, j, k);
+        b.dp[c] += h.zp[c];
+        b.du[c] += h.zu[c];
+        b.dv[c] += h.zv[c];
+        b.dw[c] += h.zw[c];
+      }
+}
+
+}  // namespace flexfly::fluid

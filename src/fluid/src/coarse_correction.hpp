@@ -1,0 +1,48 @@
+#pragma once
+// Agglomeration coarse-grid correction of the LU-SGS preconditioner (docs/fluid.md,
+// "Coarse-grid correction"). One LU-SGS sweep damps the error locally; the smooth part of the
+// pressure error, elliptic in the dual-time system, decays at a rate that worsens with the
+// number of cells (the fine revolving-wing grid drops its residual by only ~0.05 in 30 GMRES
+// iterations, the coarse one by ~0.008). The correction solves the first-order operator of
+// LU-SGS, A1 = D + L + U, on 2x2x2 agglomerates of each block (Galerkin: the coarse 4x4 blocks
+// are sums of the fine ones, piecewise-constant prolongation, summing restriction), as a
+// V-cycle of block symmetric Gauss-Seidel sweeps, then LU-SGS smooths what it leaves
+// (multiplicative two-level preconditioner; Mavriplis 1998, AIAA J. 36:1415, for agglomeration
+// multigrid of the same first-order operators).
+#include <array>
+#include <vector>
+
+#include "residual.hpp"
+
+namespace flexfly::fluid {
+
+// One agglomerated level: cell (I, J, K) holds the cells (2I..2I+1, 2J..2J+1, 2K..2K+1) of the
+// level below (one cell where that level has an odd count). 4x4 blocks row-major, unknowns
+// (p, u, v, w); off[2 d + s] couples a cell to its neighbour in direction d, lower (s = 0) or
+// upper (s = 1), zero where there is none.
+struct CoarseLevel {
+  int ni = 0, nj = 0, nk = 0;
+  std::vector<double> diag, diag_inv;
+  std::array<std::vector<double>, 6> off;
+  std::vector<double> r, e, t;  // 4 per cell: right-hand side, correction, residual
+  std::size_t cells() const { return std::size_t(ni) * std::size_t(nj) * std::size_t(nk); }
+  std::size_t index(int i, int j, int k) const {
+    return std::size_t(i) + std::size_t(ni) * (std::size_t(j) + std::size_t(nj) * std::size_t(k));
+  }
+};
+
+struct CoarseHierarchy {
+  std::vector<CoarseLevel> levels;  // levels[0] agglomerates the block's own cells
+  std::vector<double> zp, zu, zv, zw;  // the prolonged correction on the block's cells
+};
+
+// Builds up to `nlevels` levels (fewer when a level reaches a few cells) from the operator of
+// LU-SGS at the block's current state and spectral radii (rad).
+void build_coarse_hierarchy(const Block& b, const FluidSettings& s, const TimeContext& tc, int nlevels,
+                            CoarseHierarchy& h);
+
+// dq = M2^-1 (-R) with the hierarchy built at the same state and radii: the same contract as
+// lusgs_solve (reads rp..rw, writes dp..dw); rp..rw are overwritten.
+void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h);
+
+}  // namespace flexfly::fluid
