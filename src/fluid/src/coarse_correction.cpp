@@ -97,7 +97,7 @@ void invert_diagonal(CoarseLevel& l, int level) {
 }
 
 // Scalar diagonal of LU-SGS at cell c (as in lusgs_solve).
-double lusgs_diagonal(const Block& b, std::size_t c, double tau_fac) {
+inline double lusgs_diagonal(const Block& b, std::size_t c, double tau_fac) {
   double r = 0;
   for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(b.stride(d))];
   return r * tau_fac + b.sigma[c] * b.vol[c];
@@ -187,23 +187,37 @@ inline void cell_residual(const CoarseLevel& l, int i, int j, int k, bool with_d
 }
 
 // One symmetric block Gauss-Seidel sweep (forward, then backward) on A e = r, in place.
-// Sequential: the levels are 8 times smaller than the block or less.
-void sgs_sweep(CoarseLevel& l) {
+// A cell's update reads its lower neighbours (i-1, j-1, k-1) new and its upper ones old, in
+// lexicographic order as in the hyperplanes i + j + k = m: sweeping those in turn gives the
+// same bits on any number of threads, and the cells of one hyperplane are independent.
+void gs_cell(CoarseLevel& l, int i, int j, int k) {
   double t[4];
-  for (int k = 0; k < l.nk; ++k)
-    for (int j = 0; j < l.nj; ++j)
-      for (int i = 0; i < l.ni; ++i) {
-        cell_residual(l, i, j, k, false, t);
-        const std::size_t c = l.index(i, j, k);
-        mul(&l.diag_inv[16 * c], t, &l.e[4 * c]);
-      }
-  for (int k = l.nk - 1; k >= 0; --k)
-    for (int j = l.nj - 1; j >= 0; --j)
-      for (int i = l.ni - 1; i >= 0; --i) {
-        cell_residual(l, i, j, k, false, t);
-        const std::size_t c = l.index(i, j, k);
-        mul(&l.diag_inv[16 * c], t, &l.e[4 * c]);
-      }
+  cell_residual(l, i, j, k, false, t);
+  const std::size_t c = l.index(i, j, k);
+  mul(&l.diag_inv[16 * c], t, &l.e[4 * c]);
+}
+
+void sgs_sweep(CoarseLevel& l) {
+  const int ni = l.ni, nj = l.nj, nk = l.nk, planes = ni + nj + nk - 2;
+  if (l.cells() < kParallelMinCells) {
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < nj; ++j)
+        for (int i = 0; i < ni; ++i) gs_cell(l, i, j, k);
+    for (int k = nk - 1; k >= 0; --k)
+      for (int j = nj - 1; j >= 0; --j)
+        for (int i = ni - 1; i >= 0; --i) gs_cell(l, i, j, k);
+    return;
+  }
+  auto plane = [&](int m) {
+#pragma omp for schedule(static)
+    for (int k = std::max(0, m - (ni - 1) - (nj - 1)); k <= std::min(nk - 1, m); ++k)
+      for (int j = std::max(0, m - k - (ni - 1)); j <= std::min(nj - 1, m - k); ++j) gs_cell(l, m - j - k, j, k);
+  };
+#pragma omp parallel
+  {
+    for (int m = 0; m < planes; ++m) plane(m);
+    for (int m = planes - 1; m >= 0; --m) plane(m);
+  }
 }
 
 constexpr int kCoarsestSweeps = 4;
@@ -247,7 +261,7 @@ FLEXFLY_VECTOR_CLONES
 void add_operator_row(Block& b, const CoarseHierarchy& h, std::size_t c0, int n, double beta, double tau_fac,
                       double time_fac) {
   const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data(), *VOL = b.vol.data();
-  const double *SIG = b.sigma.data(), *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
+  const double *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
   double* __restrict rp = b.rp.data();
   double* __restrict ru = b.ru.data();
   double* __restrict rv = b.rv.data();
@@ -255,9 +269,7 @@ void add_operator_row(Block& b, const CoarseHierarchy& h, std::size_t c0, int n,
   const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
   for (int i = 0; i < n; ++i) {
     const auto c = std::ptrdiff_t(c0) + i;
-    double rsum = 0;
-    for (int d = 0; d < 3; ++d) rsum += b.rad[d][std::size_t(c)] + b.rad[d][std::size_t(c + st[d])];
-    const double dd = rsum * tau_fac + SIG[c] * VOL[c], dm = dd + time_fac * VOL[c];
+    const double dd = lusgs_diagonal(b, std::size_t(c), tau_fac), dm = dd + time_fac * VOL[c];
     double ap = dd * ZP[c], au = dm * ZU[c], av = dm * ZV[c], aw = dm * ZW[c];
     for (int d = 0; d < 3; ++d) {
       const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();

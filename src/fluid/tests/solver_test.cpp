@@ -338,6 +338,38 @@ TEST(FluidSolver, TwoThreadsBitIdentical) {
   }
 }
 
+// The coarse-grid correction's first level sweeps its hyperplanes on all threads once it has
+// 16384 cells or more (here 32 x 32 x 16 from a 64 x 64 x 32 block): the same bits on one and
+// two threads.
+TEST(FluidSolver, CoarseCorrectionTwoThreadsBitIdentical) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    FluidSettings s;
+    s.reynolds = 200;
+    s.dt = 0.05;
+    s.krylov_dim = 2;
+    s.coarse_levels = 2;
+    s.max_subiterations = 3;
+    s.residual_drop = 1e-30;
+    s.residual_abs = 0;
+    FluidSolver solver(s);
+    solver.add_block(perturbed_grid(cartesian_grid(64, 64, 32, Vec3::Zero(), Vec3(1, 1, 0.5)), 0.2, 3), "b");
+    BoundaryCondition wall;
+    wall.type = BcType::wall;
+    solver.set_bc(0, jmin, wall);
+    solver.initialise([](const Vec3& x) { return State{0, 1 + 0.1 * std::sin(6 * x.y()), 0.05 * x.x(), 0}; });
+    solver.step();
+    omp_set_num_threads(1);
+    return solver.block(0).p;
+  };
+  ASSERT_GE(std::size_t(32 * 32 * 16), kParallelMinCells);
+  const auto a = run(1), b = run(2);
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t differ = 0;
+  for (std::size_t m = 0; m < a.size(); ++m) differ += a[m] != b[m];
+  EXPECT_EQ(differ, 0u);
+}
+
 // The coarse-grid correction changes the preconditioner, not the discrete solution: one BDF2
 // step of a Taylor-Green vortex on a 64 x 64 slab (periodic in x, walls in y), converged 1e-12 below
 // the first residual with and without it, gives the same state; with it GMRES needs fewer
