@@ -29,6 +29,9 @@ void validate(const FluidSettings& s) {
     throw InputError(fmt::format("fluid settings: krylov_dim: expected 0 (off) .. 1000, found {}", s.krylov_dim));
   if (s.coarse_levels < 0 || s.coarse_levels > 20)
     throw InputError(fmt::format("fluid settings: coarse_levels: expected 0 (off) .. 20, found {}", s.coarse_levels));
+  if (s.coarse_levels > 0 && s.krylov_dim == 0)
+    throw InputError("fluid settings: coarse_levels: the coarse-grid correction preconditions Newton-Krylov; "
+                     "set krylov_dim > 0 or coarse_levels = 0");
   if (!(s.muscl_kappa >= -1 && s.muscl_kappa <= 1))
     throw InputError(fmt::format("fluid settings: muscl_kappa: expected in [-1, 1], found {}", s.muscl_kappa));
   positive("divergence_limit", s.divergence_limit);

@@ -30,6 +30,11 @@ TEST(FluidSettings, RejectsImpossibleValues) {
   s = FluidSettings{};
   s.beta = 0;
   EXPECT_THROW(validate(s), InputError);
+  s = FluidSettings{};
+  s.coarse_levels = 3;  // without Newton-Krylov (krylov_dim 0) there is nothing to precondition
+  EXPECT_THROW(validate(s), InputError);
+  s.krylov_dim = 10;
+  EXPECT_NO_THROW(validate(s));
   try {
     s = FluidSettings{};
     s.reynolds = -5;
