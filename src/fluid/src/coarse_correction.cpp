@@ -83,7 +83,6 @@ void reset_level(CoarseLevel& l, int ni, int nj, int nk) {
   for (auto& o : l.off) o.assign(16 * n, 0.0);
   l.r.resize(4 * n);
   l.e.resize(4 * n);
-  l.t.resize(4 * n);
 }
 
 void invert_diagonal(CoarseLevel& l, int level) {
@@ -173,11 +172,10 @@ void build_next_level(const CoarseLevel& f, CoarseLevel& l) {
       }
 }
 
-// t = r - A e at cell (i, j, k) of a level.
-inline void cell_residual(const CoarseLevel& l, int i, int j, int k, bool with_diag, double* t) {
+// t = r - (A - D) e at cell (i, j, k) of a level: the right-hand side of its Gauss-Seidel update.
+inline void off_diagonal_residual(const CoarseLevel& l, int i, int j, int k, double* t) {
   const std::size_t c = l.index(i, j, k);
   for (int q = 0; q < 4; ++q) t[q] = l.r[4 * c + std::size_t(q)];
-  if (with_diag) sub_mul(&l.diag[16 * c], &l.e[4 * c], t);
   const int idx[3] = {i, j, k}, n[3] = {l.ni, l.nj, l.nk};
   const std::size_t st[3] = {1, std::size_t(l.ni), std::size_t(l.ni) * std::size_t(l.nj)};
   for (int d = 0; d < 3; ++d) {
@@ -192,14 +190,15 @@ inline void cell_residual(const CoarseLevel& l, int i, int j, int k, bool with_d
 // same bits on any number of threads, and the cells of one hyperplane are independent.
 void gs_cell(CoarseLevel& l, int i, int j, int k) {
   double t[4];
-  cell_residual(l, i, j, k, false, t);
+  off_diagonal_residual(l, i, j, k, t);
   const std::size_t c = l.index(i, j, k);
   mul(&l.diag_inv[16 * c], t, &l.e[4 * c]);
 }
 
 void sgs_sweep(CoarseLevel& l) {
   const int ni = l.ni, nj = l.nj, nk = l.nk, planes = ni + nj + nk - 2;
-  if (l.cells() < kParallelMinCells) {
+  // A hyperplane of fewer than ~256 cells on average is not worth its barrier.
+  if (l.cells() < kParallelMinCells || l.cells() < 256 * std::size_t(planes)) {
     for (int k = 0; k < nk; ++k)
       for (int j = 0; j < nj; ++j)
         for (int i = 0; i < ni; ++i) gs_cell(l, i, j, k);
@@ -221,10 +220,26 @@ void sgs_sweep(CoarseLevel& l) {
 }
 
 constexpr int kCoarsestSweeps = 4;
-constexpr int kPreSweeps = 0, kPostSweeps = 1;
 
-// V-cycle from level n down: e_n ~= A_n^-1 r_n (one sweep before and after the coarser
-// correction, kCoarsestSweeps on the coarsest level).
+// f(C, c) for every coarse cell C of l and each of its children c on the level below (an
+// ni x nj x nk box indexed by `child`), children in lexicographic order: a gather, so the
+// coarse cells can go to different threads and every sum keeps one order.
+template <class Child, class F>
+void for_children(const CoarseLevel& l, int ni, int nj, int nk, Child&& child, F&& f) {
+#pragma omp parallel for schedule(static) if (std::size_t(ni) * std::size_t(nj) * std::size_t(nk) >= kParallelMinCells)
+  for (int K = 0; K < l.nk; ++K)
+    for (int J = 0; J < l.nj; ++J)
+      for (int I = 0; I < l.ni; ++I) {
+        const std::size_t C = l.index(I, J, K);
+        for (int k = 2 * K; k < std::min(2 * K + 2, nk); ++k)
+          for (int j = 2 * J; j < std::min(2 * J + 2, nj); ++j)
+            for (int i = 2 * I; i < std::min(2 * I + 2, ni); ++i) f(C, child(i, j, k));
+      }
+}
+
+// V-cycle from level n down: e_n ~= A_n^-1 r_n. The right-hand side goes down as it is (no
+// sweep before the coarser correction: the LU-SGS sweep after the prolongation smooths), one
+// sweep after the correction, kCoarsestSweeps on the coarsest level.
 void v_cycle(std::vector<CoarseLevel>& levels, std::size_t n) {
   CoarseLevel& l = levels[n];
   std::fill(l.e.begin(), l.e.end(), 0.0);
@@ -232,63 +247,94 @@ void v_cycle(std::vector<CoarseLevel>& levels, std::size_t n) {
     for (int it = 0; it < kCoarsestSweeps; ++it) sgs_sweep(l);
     return;
   }
-  for (int it = 0; it < kPreSweeps; ++it) sgs_sweep(l);
   CoarseLevel& c = levels[n + 1];
   std::fill(c.r.begin(), c.r.end(), 0.0);
-  for (int k = 0; k < l.nk; ++k)
-    for (int j = 0; j < l.nj; ++j)
-      for (int i = 0; i < l.ni; ++i) {
-        double t[4];
-        if (kPreSweeps > 0) cell_residual(l, i, j, k, true, t);
-        else std::copy_n(&l.r[4 * l.index(i, j, k)], 4, t);  // e = 0
-        double* rc = &c.r[4 * c.index(i / 2, j / 2, k / 2)];
-        for (int q = 0; q < 4; ++q) rc[q] += t[q];
-      }
+  auto index = [&l](int i, int j, int k) { return l.index(i, j, k); };
+  for_children(c, l.ni, l.nj, l.nk, index, [&](std::size_t C, std::size_t f) {
+    for (std::size_t q = 0; q < 4; ++q) c.r[4 * C + q] += l.r[4 * f + q];
+  });
   v_cycle(levels, n + 1);
-  for (int k = 0; k < l.nk; ++k)
-    for (int j = 0; j < l.nj; ++j)
-      for (int i = 0; i < l.ni; ++i) {
-        const double* ec = &c.e[4 * c.index(i / 2, j / 2, k / 2)];
-        double* e = &l.e[4 * l.index(i, j, k)];
-        for (int q = 0; q < 4; ++q) e[q] += ec[q];
-      }
-  for (int it = 0; it < kPostSweeps; ++it) sgs_sweep(l);
+  for_children(c, l.ni, l.nj, l.nk, index, [&](std::size_t C, std::size_t f) {
+    for (std::size_t q = 0; q < 4; ++q) l.e[4 * f + q] += c.e[4 * C + q];
+  });
+  sgs_sweep(l);
 }
 
-// R += A1 z along a row of n cells from c0, A1 the operator of LU-SGS. Neighbours outside the
-// block hold z = 0 (ghost cells), so their terms vanish without a test and the loop vectorises.
+// Row buffers of the operator rows below (one set per thread).
+struct RowSums {
+  std::vector<double> p, u, v, w;
+  explicit RowSums(std::size_t n) : p(n), u(n), v(n), w(n) {}
+};
+
+// a = diag(D, D + tV, ...) z along a row of n cells from c0.
 FLEXFLY_VECTOR_CLONES
-void add_operator_row(Block& b, const CoarseHierarchy& h, std::size_t c0, int n, double beta, double tau_fac,
-                      double time_fac) {
-  const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data(), *VOL = b.vol.data();
-  const double *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
-  double* __restrict rp = b.rp.data();
-  double* __restrict ru = b.ru.data();
-  double* __restrict rv = b.rv.data();
-  double* __restrict rw = b.rw.data();
-  const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
+void diagonal_row(const Block& b, const CoarseHierarchy& h, std::size_t c0, int n, double tau_fac, double time_fac,
+                  RowSums& a) {
+  const double *VOL = b.vol.data(), *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
+  double* __restrict ap = a.p.data();
+  double* __restrict au = a.u.data();
+  double* __restrict av = a.v.data();
+  double* __restrict aw = a.w.data();
   for (int i = 0; i < n; ++i) {
-    const auto c = std::ptrdiff_t(c0) + i;
-    const double dd = lusgs_diagonal(b, std::size_t(c), tau_fac), dm = dd + time_fac * VOL[c];
-    double ap = dd * ZP[c], au = dm * ZU[c], av = dm * ZV[c], aw = dm * ZW[c];
-    for (int d = 0; d < 3; ++d) {
-      const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();
-      const double* RAD = b.rad[d].data();
-      for (int sd = 0; sd < 2; ++sd) {
-        const std::ptrdiff_t nb = sd == 0 ? c - st[d] : c + st[d], f = sd == 0 ? c : nb;
-        const double sg = sd == 0 ? -0.5 : 0.5, r = RAD[f];
-        const kernel::Q z{ZP[nb], ZU[nb], ZV[nb], ZW[nb]};
-        const kernel::Q J = kernel::jacobian_apply({P[nb], U[nb], V[nb], W[nb]}, z, SX[f], SY[f], SZ[f], WF[f], beta);
-        ap += sg * J.p - r * z.p;
-        au += sg * J.u - r * z.u;
-        av += sg * J.v - r * z.v;
-        aw += sg * J.w - r * z.w;
+    const std::size_t c = c0 + std::size_t(i);
+    const double dd = lusgs_diagonal(b, c, tau_fac), dm = dd + time_fac * VOL[c];
+    ap[i] = dd * ZP[c];
+    au[i] = dm * ZU[c];
+    av[i] = dm * ZV[c];
+    aw[i] = dm * ZW[c];
+  }
+}
+
+// a += (0.5 A(q_nb, S_out) - r I) z_nb for the neighbour nb = c + off across the faces at
+// c + fo (area vectors along +d, times sg = -0.5 for the lower, +0.5 for the upper neighbour).
+// Neighbours outside the block hold z = 0 (ghost cells), so their terms vanish without a test.
+FLEXFLY_VECTOR_CLONES
+void neighbour_sum_row(const Block& b, const CoarseHierarchy& h, int d, std::size_t c0, int n, std::ptrdiff_t off,
+                       std::ptrdiff_t fo, double sg, double beta, RowSums& a) {
+  const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data();
+  const double *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
+  const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();
+  const double* RAD = b.rad[d].data();
+  double* __restrict ap = a.p.data();
+  double* __restrict au = a.u.data();
+  double* __restrict av = a.v.data();
+  double* __restrict aw = a.w.data();
+  for (int i = 0; i < n; ++i) {
+    const auto c = std::ptrdiff_t(c0) + i, nb = c + off, f = c + fo;
+    const kernel::Q z{ZP[nb], ZU[nb], ZV[nb], ZW[nb]};
+    const kernel::Q J = kernel::jacobian_apply({P[nb], U[nb], V[nb], W[nb]}, z, SX[f], SY[f], SZ[f], WF[f], beta);
+    const double r = RAD[f];
+    ap[i] += sg * J.p - r * z.p;
+    au[i] += sg * J.u - r * z.u;
+    av[i] += sg * J.v - r * z.v;
+    aw[i] += sg * J.w - r * z.w;
+  }
+}
+
+// R += A1 z on every cell, A1 the operator of LU-SGS, a row at a time.
+void add_operator(Block& b, const CoarseHierarchy& h, double beta, double tau_fac, double time_fac) {
+  const int ni = b.ni, nj = b.nj, nk = b.nk;
+  const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
+#pragma omp parallel if (b.interior_cells() >= kParallelMinCells)
+  {
+    RowSums a{std::size_t(ni)};
+#pragma omp for schedule(static)
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < nj; ++j) {
+        const std::size_t c0 = b.cell(0, j, k);
+        diagonal_row(b, h, c0, ni, tau_fac, time_fac, a);
+        for (int d = 0; d < 3; ++d) {
+          neighbour_sum_row(b, h, d, c0, ni, -st[d], 0, -0.5, beta, a);
+          neighbour_sum_row(b, h, d, c0, ni, st[d], st[d], 0.5, beta, a);
+        }
+        for (int i = 0; i < ni; ++i) {
+          const std::size_t c = c0 + std::size_t(i);
+          b.rp[c] += a.p[std::size_t(i)];
+          b.ru[c] += a.u[std::size_t(i)];
+          b.rv[c] += a.v[std::size_t(i)];
+          b.rw[c] += a.w[std::size_t(i)];
+        }
       }
-    }
-    rp[c] += ap;
-    ru[c] += au;
-    rv[c] += av;
-    rw[c] += aw;
   }
 }
 
@@ -329,16 +375,14 @@ void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, C
   // Restriction of the right-hand side -R (sum over the children).
   CoarseLevel& l0 = h.levels[0];
   std::fill(l0.r.begin(), l0.r.end(), 0.0);
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const std::size_t c = b.cell(i, j, k);
-        double* r = &l0.r[4 * l0.index(i / 2, j / 2, k / 2)];
-        r[0] -= b.rp[c];
-        r[1] -= b.ru[c];
-        r[2] -= b.rv[c];
-        r[3] -= b.rw[c];
-      }
+  auto cell = [&b](int i, int j, int k) { return b.cell(i, j, k); };
+  for_children(l0, ni, nj, nk, cell, [&](std::size_t C, std::size_t c) {
+    double* r = &l0.r[4 * C];
+    r[0] -= b.rp[c];
+    r[1] -= b.ru[c];
+    r[2] -= b.rv[c];
+    r[3] -= b.rw[c];
+  });
   v_cycle(h.levels, 0);
   // Prolongation z = P e, and the residual left to LU-SGS: -(b - A1 z) = R + A1 z.
   const double tau_fac = 1.0 + 1.0 / s.cfl;
@@ -355,9 +399,7 @@ void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, C
         h.zv[c] = e[2];
         h.zw[c] = e[3];
       }
-#pragma omp parallel for schedule(static) if (par)
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j) add_operator_row(b, h, b.cell(0, j, k), ni, s.beta, tau_fac, time_fac);
+  add_operator(b, h, s.beta, tau_fac, time_fac);
   lusgs_solve(b, s, tc);
 #pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nk; ++k)

@@ -22,9 +22,9 @@ namespace flexfly::fluid {
 // upper (s = 1), zero where there is none.
 struct CoarseLevel {
   int ni = 0, nj = 0, nk = 0;
-  std::vector<double> diag, diag_inv;
+  std::vector<double> diag, diag_inv;  // the diagonal block is kept for the coarser level's sums
   std::array<std::vector<double>, 6> off;
-  std::vector<double> r, e, t;  // 4 per cell: right-hand side, correction, residual
+  std::vector<double> r, e;  // 4 per cell: right-hand side, correction
   std::size_t cells() const { return std::size_t(ni) * std::size_t(nj) * std::size_t(nk); }
   std::size_t index(int i, int j, int k) const {
     return std::size_t(i) + std::size_t(ni) * (std::size_t(j) + std::size_t(nj) * std::size_t(k));

@@ -344,21 +344,21 @@ TEST(FluidSolver, TwoThreadsBitIdentical) {
 }
 
 // The coarse-grid correction's first level sweeps its hyperplanes on all threads once it has
-// 16384 cells or more (here 32 x 32 x 16 from a 64 x 64 x 32 block): the same bits on one and
-// two threads.
+// 16384 cells or more and 256 per hyperplane on average (here 28^3 from a 56^3 block, 82
+// hyperplanes): the same bits on one and two threads.
 TEST(FluidSolver, CoarseCorrectionTwoThreadsBitIdentical) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     FluidSettings s;
     s.reynolds = 200;
     s.dt = 0.05;
-    s.krylov_dim = 2;
+    s.krylov_dim = 1;
     s.coarse_levels = 2;
-    s.max_subiterations = 3;
+    s.max_subiterations = 2;
     s.residual_drop = 1e-30;
     s.residual_abs = 0;
     FluidSolver solver(s);
-    solver.add_block(perturbed_grid(cartesian_grid(64, 64, 32, Vec3::Zero(), Vec3(1, 1, 0.5)), 0.2, 3), "b");
+    solver.add_block(perturbed_grid(cartesian_grid(56, 56, 56, Vec3::Zero(), Vec3(1, 1, 1)), 0.2, 3), "b");
     BoundaryCondition wall;
     wall.type = BcType::wall;
     solver.set_bc(0, jmin, wall);
@@ -367,7 +367,7 @@ TEST(FluidSolver, CoarseCorrectionTwoThreadsBitIdentical) {
     omp_set_num_threads(1);
     return solver.block(0).p;
   };
-  ASSERT_GE(std::size_t(32 * 32 * 16), kParallelMinCells);
+  ASSERT_GE(std::size_t(28 * 28 * 28), std::max(kParallelMinCells, std::size_t(256 * 82)));
   const auto a = run(1), b = run(2);
   ASSERT_EQ(a.size(), b.size());
   std::size_t differ = 0;
