@@ -18,6 +18,34 @@ namespace {
 std::string tmp(const std::string& name) {
   return (std::filesystem::temp_directory_path() / name).string();
 }
+
+// Taylor-Green vortex of wavenumber 1 (pressure -(cos 2x + cos 2y)/4).
+State taylor_green(const Vec3& x) {
+  return State{-0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())), -std::cos(x.x()) * std::sin(x.y()),
+               std::sin(x.x()) * std::cos(x.y()), 0.0};
+}
+
+// Largest differences of two states on an n x n x 1 slab: velocity, and pressure minus its
+// mean (a box without a pressure boundary leaves the level free).
+struct SlabDifference {
+  double du = 0, dp = 0;
+};
+SlabDifference slab_difference(const Block& a, const Block& b, int n) {
+  double pa = 0, pb = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      pa += a.p[a.cell(i, j, 0)] / (n * n);
+      pb += b.p[b.cell(i, j, 0)] / (n * n);
+    }
+  SlabDifference d;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::size_t c = a.cell(i, j, 0);
+      d.du = std::max({d.du, std::abs(a.u[c] - b.u[c]), std::abs(a.v[c] - b.v[c])});
+      d.dp = std::max(d.dp, std::abs((a.p[c] - pa) - (b.p[c] - pb)));
+    }
+  return d;
+}
 }  // namespace
 
 TEST(FluidSettings, RejectsImpossibleValues) {
@@ -402,10 +430,7 @@ TEST(FluidSolver, CoarseCorrectionKeepsTheSolutionInFewerIterations) {
     wall.type = BcType::wall;
     solver.set_bc(0, jmin, wall);
     solver.set_bc(0, jmax, wall);
-    solver.initialise([](const Vec3& x) {
-      return State{-0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())), -std::cos(x.x()) * std::sin(x.y()),
-                   std::sin(x.x()) * std::cos(x.y()), 0.0};
-    });
+    solver.initialise(taylor_green);
     const StepReport r = solver.step();
     EXPECT_TRUE(r.converged) << "coarse_levels " << levels;
     work = r.subiterations;
@@ -413,22 +438,9 @@ TEST(FluidSolver, CoarseCorrectionKeepsTheSolutionInFewerIterations) {
   };
   int plain = 0, corrected = 0;
   const Block a = run(0, plain), b = run(4, corrected);
-  // No boundary fixes the pressure level: compare p minus its mean.
-  double pa = 0, pb = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      pa += a.p[a.cell(i, j, 0)] / (n * n);
-      pb += b.p[b.cell(i, j, 0)] / (n * n);
-    }
-  double du = 0, dp = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const std::size_t c = a.cell(i, j, 0);
-      du = std::max({du, std::abs(a.u[c] - b.u[c]), std::abs(a.v[c] - b.v[c])});
-      dp = std::max(dp, std::abs((a.p[c] - pa) - (b.p[c] - pb)));
-    }
-  EXPECT_LT(du, 1e-8);
-  EXPECT_LT(dp, 1e-8);
+  const SlabDifference d = slab_difference(a, b, n);
+  EXPECT_LT(d.du, 1e-8);
+  EXPECT_LT(d.dp, 1e-8);
   EXPECT_LT(corrected, plain) << "work units with / without the correction";
   std::printf("Taylor-Green 64^2, one BDF2 step to 1e-12: %d work units with the coarse correction, %d without\n",
               corrected, plain);
@@ -452,10 +464,7 @@ TEST(FluidSolver, NewtonKrylovReachesTheLusgsSolution) {
     const double L = 2 * M_PI;
     solver.add_block(cartesian_grid(24, 24, 1, Vec3::Zero(), Vec3(L, L, L / 24)), "tg");
     for (int d = 0; d < 3; ++d) solver.set_periodic(0, d);
-    solver.initialise([](const Vec3& x) {
-      return State{-0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())), -std::cos(x.x()) * std::sin(x.y()),
-                   std::sin(x.x()) * std::cos(x.y()), 0.0};
-    });
+    solver.initialise(taylor_green);
     const StepReport r = solver.step();
     EXPECT_TRUE(r.converged) << "krylov_dim " << krylov;
     sweeps = r.subiterations;
@@ -463,22 +472,9 @@ TEST(FluidSolver, NewtonKrylovReachesTheLusgsSolution) {
   };
   int n_lusgs = 0, n_krylov = 0;
   const Block a = run(0, n_lusgs), b = run(20, n_krylov);
-  // The periodic box leaves the pressure level free: compare p minus its mean.
-  double pa = 0, pb = 0;
-  for (int j = 0; j < 24; ++j)
-    for (int i = 0; i < 24; ++i) {
-      pa += a.p[a.cell(i, j, 0)] / 576;
-      pb += b.p[b.cell(i, j, 0)] / 576;
-    }
-  double du = 0, dp = 0;
-  for (int j = 0; j < 24; ++j)
-    for (int i = 0; i < 24; ++i) {
-      const std::size_t c = a.cell(i, j, 0);
-      du = std::max({du, std::abs(a.u[c] - b.u[c]), std::abs(a.v[c] - b.v[c])});
-      dp = std::max(dp, std::abs((a.p[c] - pa) - (b.p[c] - pb)));
-    }
-  EXPECT_LT(du, 1e-9);
-  EXPECT_LT(dp, 1e-8);
+  const SlabDifference d = slab_difference(a, b, 24);
+  EXPECT_LT(d.du, 1e-9);
+  EXPECT_LT(d.dp, 1e-8);
   EXPECT_LT(n_krylov, n_lusgs);
 }
 
