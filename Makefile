@@ -29,8 +29,10 @@ test: deps
 	cd $(BUILD) && ctest -L 'unit|verify' -LE slow --output-on-failure -j $(JOBS)
 	$(MAKE) sanitize
 
+# Line tables only (-g1): enough for the sanitizers' stack traces, and it keeps the tree at a
+# fraction of the 4 GB that full debug information of the Eigen templates takes.
 sanitize: deps
-	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DFLEXFLY_SANITIZE=ON -DFLEXFLY_WERROR=ON
+	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DFLEXFLY_SANITIZE=ON -DFLEXFLY_WERROR=ON
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ctest -L unit -LE slow --output-on-failure -j $(JOBS)
 

@@ -28,6 +28,18 @@ fluid::NodeBox to_fluid(const overset::Block& b, const Vec3& origin, double leng
   return g;
 }
 
+// Phase average of the viscous shares: the series' averaging with C_v, C_h replaced by them.
+ViscousShare viscous_average(const quasisteady::TimeSeries& series, const std::vector<ViscousShare>& viscous,
+                             double from, double to) {
+  quasisteady::TimeSeries v = series;
+  for (std::size_t n = 0; n < v.samples.size(); ++n) {
+    v.samples[n].cv = viscous[n].cv;
+    v.samples[n].ch = viscous[n].ch;
+  }
+  const quasisteady::PhaseAverage a = quasisteady::phase_average(v, from, to);
+  return {a.cv, a.ch};
+}
+
 }  // namespace
 
 RevolvingGrid revolving_grid_level(const std::string& name) {
@@ -68,7 +80,8 @@ Scales revolving_scales(const model::Planform& wing, const model::RevolvingParam
 
 RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::RevolvingParams& kin, double rho,
                                      double nu, const RevolvingCfdSettings& s, const RevolvingStepCallback& on_step,
-                                     const std::vector<quasisteady::Sample>& earlier) {
+                                     const std::vector<quasisteady::Sample>& earlier,
+                                     const std::vector<ViscousShare>& earlier_viscous) {
   using overset::FaceKind;
   const auto t_start = std::chrono::steady_clock::now();
   if (!(s.dt > 0)) throw InputError(fmt::format("cfd: time step must be > 0 (found {})", s.dt));
@@ -142,6 +155,7 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
 
   const double omega = kin.omega;
   const double S2 = wing.S2(), S3 = wing.S3();
+  ViscousShare viscous;  // of the last sample()
   auto sample = [&]() {
     quasisteady::Sample q;
     q.t = flow.solver().time() * sc.time();
@@ -155,18 +169,22 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
     q.power_aero = L.power() * sc.power();
     q.cv = 2 * q.vertical_force / (rho * omega * omega * S2);
     q.ch = 2 * q.axis_torque / (rho * omega * omega * S3);
+    viscous.cv = 2 * L.force_viscous.z() * sc.force() / (rho * omega * omega * S2);
+    viscous.ch = 2 * -L.moment_viscous.z() * sc.moment() / (rho * omega * omega * S3);
     return q;
   };
-  for (const quasisteady::Sample& e : earlier)
-    if (e.t < flow.solver().time() * sc.time() - 1e-12 * sc.time()) {
-      res.series.samples.push_back(e);
+  for (std::size_t n = 0; n < earlier.size(); ++n)
+    if (earlier[n].t < flow.solver().time() * sc.time() - 1e-12 * sc.time()) {
+      res.series.samples.push_back(earlier[n]);
+      res.viscous.push_back(n < earlier_viscous.size() ? earlier_viscous[n] : ViscousShare{});
       res.subiterations.push_back(0);
       res.residual.push_back(0);
     }
   res.series.samples.push_back(sample());
+  res.viscous.push_back(viscous);
   res.subiterations.push_back(0);
   res.residual.push_back(0);
-  if (on_step) on_step(res.series.samples.back(), flow.solver().step_count(), 0, 0.0);
+  if (on_step) on_step(res.series.samples.back(), viscous, flow.solver().step_count(), 0, 0.0);
 
   std::optional<io::PvdWriter> pvd;
   if (!s.output_dir.empty() && !s.flow_vtk_angles.empty()) {
@@ -186,6 +204,7 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
     res.step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count();
     ++res.steps;
     res.series.samples.push_back(sample());
+    res.viscous.push_back(viscous);
     res.subiterations.push_back(rep.subiterations);
     res.residual.push_back(rep.residual);
     const double angle = res.series.samples.back().revolution_angle;
@@ -215,15 +234,20 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
     }
     if (!s.output_dir.empty() && s.checkpoint_steps > 0 && res.steps % s.checkpoint_steps == 0)
       flow.solver().write_checkpoint((std::filesystem::path(s.output_dir) / "checkpoint.chk").string());
-    if (on_step) on_step(res.series.samples.back(), rep.step, rep.subiterations, rep.residual);
+    if (on_step) on_step(res.series.samples.back(), viscous, rep.step, rep.subiterations, rep.residual);
   }
   if (!s.output_dir.empty())
     flow.solver().write_checkpoint((std::filesystem::path(s.output_dir) / "checkpoint.chk").string());
 
   const double first = res.series.samples.front().revolution_angle;
-  if (first <= 1e-12 && s.end_angle >= M_PI) res.unsteady = quasisteady::phase_average(res.series, 0, M_PI);
-  if (first <= 4 * M_PI && s.end_angle >= 6 * M_PI)
+  if (first <= 1e-12 && s.end_angle >= M_PI) {
+    res.unsteady = quasisteady::phase_average(res.series, 0, M_PI);
+    res.unsteady_viscous = viscous_average(res.series, res.viscous, 0, M_PI);
+  }
+  if (first <= 4 * M_PI && s.end_angle >= 6 * M_PI) {
     res.steady = quasisteady::phase_average(res.series, 4 * M_PI, 6 * M_PI);
+    res.steady_viscous = viscous_average(res.series, res.viscous, 4 * M_PI, 6 * M_PI);
+  }
   res.assemblies = flow.timings().assemblies;
   res.assembly_seconds = flow.timings().assembly_seconds;
   res.orphans = flow.assembly().report.total_orphans;

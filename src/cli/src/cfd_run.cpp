@@ -21,18 +21,23 @@ constexpr double deg = M_PI / 180;
 const std::vector<std::string> kColumns{"t_s",        "revolution_angle_deg", "Fx_N",     "Fy_N",
                                         "Fz_N",       "Mx_base_Nm",           "My_base_Nm", "Mz_base_Nm",
                                         "Fv_N",       "Q_Nm",                 "P_aero_W", "Cv",
-                                        "Ch",         "subiterations",        "residual"};
+                                        "Ch",         "Cv_viscous",           "Ch_viscous", "subiterations",
+                                        "residual"};
 
-std::vector<double> row(const quasisteady::Sample& q, int subiterations, double residual) {
+std::vector<double> row(const quasisteady::Sample& q, const cfd::ViscousShare& v, int subiterations,
+                        double residual) {
   return {q.t,          q.revolution_angle / deg, q.force.x(),       q.force.y(),       q.force.z(),
           q.torque_base.x(), q.torque_base.y(),   q.torque_base.z(), q.vertical_force,  q.axis_torque,
-          q.power_aero, q.cv,                     q.ch,              double(subiterations), residual};
+          q.power_aero, q.cv,                     q.ch,              v.cv,              v.ch,
+          double(subiterations), residual};
 }
 
 // The rows an earlier run wrote before `restart` (forces.csv beside the checkpoint): its
-// samples, with their sub-iteration counts and residuals to copy into the new forces.csv.
+// samples, with their viscous shares (NaN in files written before those columns), sub-iteration
+// counts and residuals to copy into the new forces.csv.
 struct EarlierRows {
   std::vector<quasisteady::Sample> samples;
+  std::vector<cfd::ViscousShare> viscous;
   std::vector<int> subiterations;
   std::vector<double> residual;
 };
@@ -42,6 +47,7 @@ EarlierRows earlier_rows(const std::string& restart) {
   if (!std::filesystem::exists(csv)) return {};
   const io::CsvTable t = io::read_csv(csv.string());
   EarlierRows out;
+  const bool split = t.has("Cv_viscous") && t.has("Ch_viscous");
   for (const auto& r : t.rows) {
     quasisteady::Sample q;
     q.t = r[t.column("t_s")];
@@ -54,6 +60,8 @@ EarlierRows earlier_rows(const std::string& restart) {
     q.cv = r[t.column("Cv")];
     q.ch = r[t.column("Ch")];
     out.samples.push_back(q);
+    out.viscous.push_back(split ? cfd::ViscousShare{r[t.column("Cv_viscous")], r[t.column("Ch_viscous")]}
+                                : cfd::ViscousShare{});
     out.subiterations.push_back(int(r[t.column("subiterations")]));
     out.residual.push_back(r[t.column("residual")]);
   }
@@ -114,18 +122,18 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
 
   io::CsvWriter csv((std::filesystem::path(dir) / "forces.csv").string(), kColumns);
   for (std::size_t n = 0; n < earlier.size(); ++n)
-    csv.row(row(earlier[n], before.subiterations[n], before.residual[n]));
+    csv.row(row(earlier[n], before.viscous[n], before.subiterations[n], before.residual[n]));
   Progress progress(fmt::format("cfd AoA {:g}", aoa_deg), time_at_angle(params, s.end_angle));
   const auto res = cfd::run_revolving_cfd(
       wing, params, c.real("air.rho"), c.real("air.nu"), s,
-      [&](const quasisteady::Sample& q, int, int subit, double residual) {
+      [&](const quasisteady::Sample& q, const cfd::ViscousShare& v, int, int subit, double residual) {
         if (!earlier.empty() && q.t <= earlier.back().t) return;
-        csv.row(row(q, subit, residual));
+        csv.row(row(q, v, subit, residual));
         progress.update(q.t,
                         fmt::format("{:.1f} deg, C_v {:.3f}, C_h {:.3f}, {} sub-it", q.revolution_angle / deg, q.cv,
                                     q.ch, subit));
       },
-      earlier);
+      earlier, before.viscous);
   progress.finish();
 
   RunSummary r;
@@ -167,8 +175,16 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
                    {"fraction_of_run", res.wall_seconds > 0 ? res.assembly_seconds / res.wall_seconds : 0.0},
                    {"orphans", res.orphans}};
   j["end_time_s"] = r.end_time;
-  if (r.unsteady) j["unsteady"] = phase_average_json(*r.unsteady);
-  if (r.steady) j["steady"] = phase_average_json(*r.steady);
+  // The viscous shares beside each phase average (null where a restart lacks them).
+  auto with_viscous = [](nlohmann::json a, const std::optional<cfd::ViscousShare>& v) {
+    if (v) {
+      a["Cv_viscous"] = v->cv;
+      a["Ch_viscous"] = v->ch;
+    }
+    return a;
+  };
+  if (r.unsteady) j["unsteady"] = with_viscous(phase_average_json(*r.unsteady), res.unsteady_viscous);
+  if (r.steady) j["steady"] = with_viscous(phase_average_json(*r.steady), res.steady_viscous);
   std::ofstream(std::filesystem::path(dir) / "summary.json") << j.dump(2) << "\n";
   log::info("cfd AoA {:g}: {} steps, {:.1f} sub-iterations per step, {:.0f} s wall ({:.0f} s per revolution), "
             "overset assembly {:.1f} s ({} times)",

@@ -39,7 +39,7 @@ TEST(Run, CfdDefaultCaseRunsAndRestartsReproducibly) {
   const auto b = flexfly::io::read_csv((restarted / "forces.csv").string());
   ASSERT_EQ(a.rows.size(), 3u);  // t = 0 and two steps
   ASSERT_EQ(b.rows.size(), a.rows.size());
-  for (const char* col : {"Fz_N", "Q_Nm", "Cv", "Ch"}) {
+  for (const char* col : {"Fz_N", "Q_Nm", "Cv", "Ch", "Cv_viscous", "Ch_viscous"}) {
     const double x = a.values(col).back(), y = b.values(col).back();
     EXPECT_NEAR(x, y, 1e-9 * std::abs(x)) << col;
   }
@@ -47,6 +47,11 @@ TEST(Run, CfdDefaultCaseRunsAndRestartsReproducibly) {
   EXPECT_EQ(b.values("subiterations")[1], a.values("subiterations")[1]);
   EXPECT_NEAR(b.values("residual")[1], a.values("residual")[1], 1e-9 * std::abs(a.values("residual")[1]));
   EXPECT_GT(b.values("subiterations")[1], 0);
+  EXPECT_EQ(b.values("Ch_viscous")[1], a.values("Ch_viscous")[1]);
+  // Skin friction resists the revolution: a positive share of C_h, smaller than C_h itself
+  // while the start's added-mass pressure dominates.
+  EXPECT_GT(a.values("Ch_viscous").back(), 0);
+  EXPECT_LT(a.values("Ch_viscous").back(), a.values("Ch").back());
   nlohmann::json j;
   std::ifstream(straight / "summary.json") >> j;
   EXPECT_EQ(j["aero"], "cfd");

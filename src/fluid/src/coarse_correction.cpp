@@ -363,7 +363,8 @@ void build_coarse_hierarchy(const Block& b, const FluidSettings& s, const TimeCo
   }
   const std::size_t ne = b.cells_ext();
   // Zero on the ghost cells: the operator rows below read them without a boundary test.
-  for (auto* z : {&h.zp, &h.zu, &h.zv, &h.zw}) z->assign(ne, 0.0);
+  for (auto* z : {&h.zp, &h.zu, &h.zv, &h.zw})
+    if (z->size() != ne) z->assign(ne, 0.0);  // only interior cells are written after this
 }
 
 void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h) {

@@ -13,6 +13,7 @@
 //    assembly is redone at every step. The right choice for the steady phase (720-1080 deg),
 //    where the wing meets the wake of its earlier revolutions.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,8 +61,17 @@ struct RevolvingCfdSettings {
   std::string restart;           // checkpoint file to start from ("" = from rest)
 };
 
+// The viscous (skin-friction) part of C_v and C_h; the rest is the pressure's. NaN where unknown
+// (rows of a restarted run written before the split was recorded).
+struct ViscousShare {
+  double cv = std::numeric_limits<double>::quiet_NaN();
+  double ch = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct RevolvingCfdResult {
   quasisteady::TimeSeries series;  // per step: forces (SI), C_v, C_h (same definitions as QS)
+  std::vector<ViscousShare> viscous;  // per step, beside `series`
+  std::optional<ViscousShare> unsteady_viscous, steady_viscous;  // phase averages, as below
   std::vector<int> subiterations;  // per step
   std::vector<double> residual;    // per step, at the last sub-iteration
   std::optional<quasisteady::PhaseAverage> unsteady, steady;  // 0-180 and 720-1080 deg
@@ -76,15 +86,18 @@ struct RevolvingCfdResult {
 // Scales of the fluid solver for the case: length c_m, velocity U_ref = Omega R.
 Scales revolving_scales(const model::Planform& wing, const model::RevolvingParams& k, double rho, double nu);
 
-// Called after every step with the new sample, the step number and the sub-iterations it took.
-using RevolvingStepCallback = std::function<void(const quasisteady::Sample& sample, int step, int subiterations,
-                                                 double residual)>;
+// Called after every step with the new sample, its viscous share, the step number and the
+// sub-iterations it took.
+using RevolvingStepCallback = std::function<void(const quasisteady::Sample& sample, const ViscousShare& viscous,
+                                                 int step, int subiterations, double residual)>;
 
 // Runs the case. `earlier`: samples of the run a restart continues (kept in the result's series,
-// so that phase averages can span the restart).
+// so that phase averages can span the restart), with their viscous shares (`earlier_viscous`:
+// as many, or empty for unknown).
 RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::RevolvingParams& kinematics,
                                      double rho, double nu, const RevolvingCfdSettings& s,
                                      const RevolvingStepCallback& on_step = {},
-                                     const std::vector<quasisteady::Sample>& earlier = {});
+                                     const std::vector<quasisteady::Sample>& earlier = {},
+                                     const std::vector<ViscousShare>& earlier_viscous = {});
 
 }  // namespace flexfly::cfd
