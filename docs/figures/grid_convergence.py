@@ -75,6 +75,9 @@ def main() -> None:
             h = [(1.0 / n) ** (1.0 / 3.0) for n in cells]
             p, gci = celik(f[2], f[1], f[0], h[2], h[1], h[0])
             print(f"    observed order {p:.2f}, GCI_fine {100 * gci:.2f} % (cells {cells})")
+            if abs(f[2] - f[1]) >= abs(f[1] - f[0]):
+                print("    the change does not shrink with refinement: outside the asymptotic range, "
+                      "so the order and GCI above mean nothing")
     fig, (ax_v, ax_h) = plt.subplots(1, 2, figsize=(10, 4), sharex=True)
     for (rows, _), n in zip(data, names):
         ang = [float(r["revolution_angle_deg"]) for r in rows]
