@@ -19,6 +19,7 @@ add_library(flexfly_fluid
   src/verify_taylor_green.cpp
   src/verify_stokes.cpp
   src/verify_farfield.cpp
+  src/verify_flat_plate.cpp
   src/verify_cylinder.cpp
   src/verify_cylinder100.cpp)
 target_include_directories(flexfly_fluid PUBLIC include PRIVATE src)

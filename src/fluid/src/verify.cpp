@@ -13,6 +13,7 @@ std::vector<CheckResult> verify_fluid(const SuiteOptions& opt) {
   add(verify_taylor_green(opt));
   add(verify_stokes(opt));
   add(verify_farfield(opt));
+  add(verify_flat_plate(opt));
   if (opt.full) {
     add(verify_cylinder(opt));
     add(verify_cylinder_re100(opt));

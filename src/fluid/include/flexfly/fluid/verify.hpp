@@ -17,6 +17,7 @@ std::vector<CheckResult> verify_cavity(const SuiteOptions& opt);
 std::vector<CheckResult> verify_taylor_green(const SuiteOptions& opt);
 std::vector<CheckResult> verify_stokes(const SuiteOptions& opt);
 std::vector<CheckResult> verify_farfield(const SuiteOptions& opt);
+std::vector<CheckResult> verify_flat_plate(const SuiteOptions& opt);
 // Slow: run by verify_fluid only when opt.full is set.
 std::vector<CheckResult> verify_cylinder(const SuiteOptions& opt);
 std::vector<CheckResult> verify_cylinder_re100(const SuiteOptions& opt);
