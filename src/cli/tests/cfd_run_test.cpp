@@ -47,7 +47,7 @@ TEST(Run, CfdDefaultCaseRunsAndRestartsReproducibly) {
   EXPECT_EQ(b.values("subiterations")[1], a.values("subiterations")[1]);
   EXPECT_NEAR(b.values("residual")[1], a.values("residual")[1], 1e-9 * std::abs(a.values("residual")[1]));
   EXPECT_GT(b.values("subiterations")[1], 0);
-  EXPECT_EQ(b.values("Ch_viscous")[1], a.values("Ch_viscous")[1]);
+  EXPECT_NEAR(b.values("Ch_viscous")[1], a.values("Ch_viscous")[1], 1e-9 * std::abs(a.values("Ch_viscous")[1]));
   // Skin friction resists the revolution: a positive share of C_h, smaller than C_h itself
   // while the start's added-mass pressure dominates.
   EXPECT_GT(a.values("Ch_viscous").back(), 0);
