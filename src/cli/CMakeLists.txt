@@ -12,6 +12,7 @@ add_library(flexfly_cli_lib
   src/plot_command.cpp
   src/quasisteady_run.cpp
   src/run_command.cpp
+  src/stop_on_signal.cpp
   src/verify_command.cpp
   src/verify_suites.cpp)
 target_include_directories(flexfly_cli_lib PUBLIC src)

@@ -235,16 +235,22 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
     if (!s.output_dir.empty() && s.checkpoint_steps > 0 && res.steps % s.checkpoint_steps == 0)
       flow.solver().write_checkpoint((std::filesystem::path(s.output_dir) / "checkpoint.chk").string());
     if (on_step) on_step(res.series.samples.back(), viscous, rep.step, rep.subiterations, rep.residual);
+    if (s.stop && s.stop->load()) {
+      res.stopped = true;
+      break;
+    }
   }
   if (!s.output_dir.empty())
     flow.solver().write_checkpoint((std::filesystem::path(s.output_dir) / "checkpoint.chk").string());
 
+  // A phase is averaged only where the series covers all of it (a stopped run may not).
   const double first = res.series.samples.front().revolution_angle;
-  if (first <= 1e-12 && s.end_angle >= M_PI) {
+  const double reached = res.series.samples.back().revolution_angle + 1e-12;
+  if (first <= 1e-12 && reached >= M_PI) {
     res.unsteady = quasisteady::phase_average(res.series, 0, M_PI);
     res.unsteady_viscous = viscous_average(res.series, res.viscous, 0, M_PI);
   }
-  if (first <= 4 * M_PI && s.end_angle >= 6 * M_PI) {
+  if (first <= 4 * M_PI && reached >= 6 * M_PI) {
     res.steady = quasisteady::phase_average(res.series, 4 * M_PI, 6 * M_PI);
     res.steady_viscous = viscous_average(res.series, res.viscous, 4 * M_PI, 6 * M_PI);
   }

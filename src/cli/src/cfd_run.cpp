@@ -13,6 +13,7 @@
 #include "flexfly/core/log.hpp"
 #include "flexfly/core/progress.hpp"
 #include "flexfly/io/csv.hpp"
+#include "stop_on_signal.hpp"
 
 namespace flexfly::cli {
 namespace {
@@ -123,6 +124,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   io::CsvWriter csv((std::filesystem::path(dir) / "forces.csv").string(), kColumns);
   for (std::size_t n = 0; n < earlier.size(); ++n)
     csv.row(row(earlier[n], before.viscous[n], before.subiterations[n], before.residual[n]));
+  const StopOnSignal stop;
+  s.stop = &stop.requested();
   Progress progress(fmt::format("cfd AoA {:g}", aoa_deg), time_at_angle(params, s.end_angle));
   const auto res = cfd::run_revolving_cfd(
       wing, params, c.real("air.rho"), c.real("air.nu"), s,
@@ -142,6 +145,7 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   r.steady = res.steady;
   r.end_time = res.series.samples.back().t;
   r.samples = int(res.series.samples.size());
+  if (res.stopped) r.stop_signal = stop.signal_number();
   // At the steady rate Omega a revolution takes 2 pi / Omega, i.e. 2 pi / (Omega dt t_ref) steps:
   // the wall time per step times that (a run that covers only the acceleration would otherwise
   // extrapolate from its slow start).
@@ -175,6 +179,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
                    {"fraction_of_run", res.wall_seconds > 0 ? res.assembly_seconds / res.wall_seconds : 0.0},
                    {"orphans", res.orphans}};
   j["end_time_s"] = r.end_time;
+  j["end_angle_deg"] = res.series.samples.back().revolution_angle / deg;
+  j["stopped_by_signal"] = r.stop_signal != 0;
   // The viscous shares beside each phase average (null where a restart lacks them).
   auto with_viscous = [](nlohmann::json a, const std::optional<cfd::ViscousShare>& v) {
     if (v) {
@@ -190,6 +196,12 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
             "overset assembly {:.1f} s ({} times)",
             aoa_deg, res.steps, res.steps ? subit / res.steps : 0.0, res.wall_seconds,
             wall_per_step * steps_per_revolution, res.assembly_seconds, res.assemblies);
+  if (res.stopped) {
+    const auto chk = std::filesystem::path(dir) / "checkpoint.chk";
+    log::warn("cfd AoA {:g}: stopped by signal {} at {:.1f} deg; continue with --set cfd.restart={} (and another "
+              "--output)",
+              aoa_deg, r.stop_signal, res.series.samples.back().revolution_angle / deg, chk.string());
+  }
   return r;
 }
 

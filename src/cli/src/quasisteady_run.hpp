@@ -17,6 +17,7 @@ struct RunSummary {
   std::optional<quasisteady::PhaseAverage> steady;    // 720-1080 deg
   double end_time = 0;                                // s
   int samples = 0;
+  int stop_signal = 0;  // the signal that stopped the run before its end (0: it ran to the end)
 };
 
 // A phase average as summary.json writes it (the quasi-steady and the CFD runs alike).

@@ -58,6 +58,49 @@ TEST(Run, CfdDefaultCaseRunsAndRestartsReproducibly) {
   EXPECT_GT(j["cells"]["wing"].get<double>(), 0);
 }
 
+// SIGTERM (a batch system's time limit) during a run: the step in progress ends, the checkpoint
+// and summary are written, the exit status is 128 + 15; the checkpoint continues the run.
+TEST(Run, CfdStopsOnSignalWithACheckpointToContinueFrom) {
+  const fs::path tmp = fs::temp_directory_path();
+  const fs::path stopped = tmp / "flexfly_cfd_stopped", continued = tmp / "flexfly_cfd_continued",
+                 straight = tmp / "flexfly_cfd_straight3";
+  for (const auto& d : {stopped, continued, straight}) fs::remove_all(d);
+  const std::string quick = " --set cfd.subiterations=3 --set 'cfd.flow_vtk_angles=[]' --set cfd.checkpoint_steps=0";
+  // Signalled once forces.csv holds its header, t = 0 and the first step (at most 60 s of waiting).
+  const std::string forces = (stopped / "forces.csv").string(), rc = (tmp / "flexfly_cfd_stopped.rc").string();
+  const std::string script = std::string(FLEXFLY_EXE) + " run --set cfd.end_angle=5" + quick + " --output " +
+                             stopped.string() + " > /dev/null 2>&1 & p=$!; n=0; while [ \"$(cat " + forces +
+                             " 2>/dev/null | wc -l)\" -lt 3 ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done; "
+                             "kill -TERM $p; wait $p; echo $? > " + rc;
+  const std::string script_file = (tmp / "flexfly_cfd_stop.sh").string();
+  std::ofstream(script_file) << script << "\n";
+  ASSERT_EQ(std::system(("sh " + script_file).c_str()), 0);
+  int status = 0;
+  std::ifstream(rc) >> status;
+  EXPECT_EQ(status, 128 + 15);
+  EXPECT_TRUE(fs::exists(stopped / "checkpoint.chk"));
+  EXPECT_FALSE(fs::exists(stopped / "checkpoint.chk.part"));
+  nlohmann::json j;
+  std::ifstream(stopped / "summary.json") >> j;  // written: the run stopped, it was not killed
+  EXPECT_EQ(j["stopped_by_signal"], true);
+  EXPECT_FALSE(j.contains("unsteady"));  // 0-180 deg not covered
+  const double angle = j["end_angle_deg"].get<double>();
+  EXPECT_LT(angle, 5.0);
+  const auto a = flexfly::io::read_csv(forces);
+  ASSERT_GE(a.rows.size(), 3u);
+  EXPECT_NEAR(a.values("revolution_angle_deg").back(), angle, 1e-9);
+  // The same steps as a run that ends there by itself, and the checkpoint continues the run.
+  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=0.05" + quick + " --output " + straight.string()), 0);
+  const auto b = flexfly::io::read_csv((straight / "forces.csv").string());
+  EXPECT_NEAR(a.values("Cv")[2], b.values("Cv")[2], 1e-9 * std::abs(b.values("Cv")[2]));
+  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=" + std::to_string(angle + 0.05) + quick + " --set cfd.restart=" +
+                        (stopped / "checkpoint.chk").string() + " --output " + continued.string()),
+            0);
+  const auto c = flexfly::io::read_csv((continued / "forces.csv").string());
+  EXPECT_GT(c.rows.size(), a.rows.size());
+  EXPECT_GT(c.values("revolution_angle_deg").back(), angle);
+}
+
 TEST(Run, CfdRejectsFlappingKinematics) {
   const fs::path dir = fs::temp_directory_path() / "flexfly_cfd_bad";
   fs::remove_all(dir);

@@ -1,6 +1,7 @@
 #include "checkpoint.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 
@@ -47,8 +48,11 @@ void get_vec(std::ifstream& f, V& v, const std::string& path, const char* what) 
 
 void write_checkpoint_file(const std::string& path, const std::vector<Block>& blocks, double time, int step,
                            bool last_good) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw InputError(fmt::format("{}: cannot open for writing", path));
+  // Written beside the target and renamed over it at the end: a run killed while writing
+  // keeps its previous checkpoint whole.
+  const std::string part = path + ".part";
+  std::ofstream f(part, std::ios::binary);
+  if (!f) throw InputError(fmt::format("{}: cannot open for writing", part));
   put(f, kMagic);
   put(f, time);
   put(f, std::int64_t(step));
@@ -71,7 +75,11 @@ void write_checkpoint_file(const std::string& path, const std::vector<Block>& bl
       for (const auto* a : {&b.p, &b.u, &b.v, &b.w, &b.p_n, &b.u_n, &b.v_n, &b.w_n}) put_vec(f, *a);
     }
   }
-  if (!f) throw InputError(fmt::format("{}: write failed", path));
+  f.close();
+  if (!f) throw InputError(fmt::format("{}: write failed", part));
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot rename to {}: {}", part, path, ec.message()));
 }
 
 void read_checkpoint_file(const std::string& path, std::vector<Block>& blocks, double& time, int& step) {

@@ -182,6 +182,8 @@ TEST(FluidSolver, RestartReproducesForces) {
   auto a = make();
   for (int k = 0; k < 4; ++k) a->step();
   a->write_checkpoint(tmp("flexfly_fluid_test.chk"));
+  // Written through a temporary beside it, renamed over the target: none left behind.
+  EXPECT_FALSE(std::filesystem::exists(tmp("flexfly_fluid_test.chk") + ".part"));
   for (int k = 0; k < 3; ++k) a->step();
   const WallLoads la = wall_loads(*a, Vec3::Zero());
   auto b = make();

@@ -12,6 +12,7 @@
 //  - false: the background is fixed and its fine core holds the whole swept annulus; the
 //    assembly is redone at every step. The right choice for the steady phase (720-1080 deg),
 //    where the wing meets the wake of its earlier revolutions.
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -59,6 +60,9 @@ struct RevolvingCfdSettings {
   std::vector<double> flow_vtk_angles;  // revolution angles (rad) at which to write the flow
   int checkpoint_steps = 0;      // write a checkpoint every this many steps (0: at the end only)
   std::string restart;           // checkpoint file to start from ("" = from rest)
+  // Set (from a signal handler, say) to stop early: the run ends after the step in progress,
+  // writes its checkpoint and returns with `stopped`.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // The viscous (skin-friction) part of C_v and C_h; the rest is the pressure's. NaN where unknown
@@ -81,6 +85,7 @@ struct RevolvingCfdResult {
   int assemblies = 0, steps = 0;
   std::size_t orphans = 0;     // at the last assembly
   std::string assembly_summary;
+  bool stopped = false;        // ended by `stop` before end_angle
 };
 
 // Scales of the fluid solver for the case: length c_m, velocity U_ref = Omega R.
