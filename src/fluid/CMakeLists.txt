@@ -18,6 +18,7 @@ add_library(flexfly_fluid
   src/verify_cavity.cpp
   src/verify_taylor_green.cpp
   src/verify_stokes.cpp
+  src/verify_time_order.cpp
   src/verify_farfield.cpp
   src/verify_flat_plate.cpp
   src/verify_cylinder.cpp

@@ -85,6 +85,7 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
   using overset::FaceKind;
   const auto t_start = std::chrono::steady_clock::now();
   if (!(s.dt > 0)) throw InputError(fmt::format("cfd: time step must be > 0 (found {})", s.dt));
+  if (!(s.dt_after >= 0)) throw InputError(fmt::format("cfd: later time step must be >= 0 (found {})", s.dt_after));
   if (!(s.end_angle > 0)) throw InputError(fmt::format("cfd: end angle must be > 0 (found {})", s.end_angle));
   const Scales sc = revolving_scales(wing, kin, rho, nu);
   const double c = sc.length;
@@ -199,6 +200,12 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
     ++next_vtk;
 
   while (res.series.samples.back().revolution_angle < s.end_angle - 1e-12) {
+    if (s.dt_after > 0 && res.series.samples.back().revolution_angle >= s.dt_after_angle - 1e-12) {
+      // At most doubling per step keeps the BDF2 step ratio below its stability limit.
+      const double now = flow.solver().settings().dt;
+      const double next = s.dt_after > now ? std::min(s.dt_after, 2 * now) : s.dt_after;
+      if (next != now) flow.solver().set_time_step(next);
+    }
     const auto t_step = std::chrono::steady_clock::now();
     const fluid::StepReport rep = flow.step();
     res.step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count();

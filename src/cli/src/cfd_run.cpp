@@ -99,6 +99,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   s.grid = cfd::revolving_grid_level(c.string("cfd.grid"));
   s.rotating_background = c.string("cfd.background") == "rotating";
   s.dt = c.real("cfd.dt");
+  s.dt_after = c.real("cfd.dt_after");
+  s.dt_after_angle = c.real("cfd.dt_after_angle") * deg;
   s.end_angle = c.real("cfd.end_angle") * deg;
   s.max_subiterations = int(c.integer("cfd.subiterations"));
   s.residual_drop = c.real("cfd.residual_drop");
@@ -150,7 +152,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   // the wall time per step times that (a run that covers only the acceleration would otherwise
   // extrapolate from its slow start).
   const Scales sc = cfd::revolving_scales(wing, params, c.real("air.rho"), c.real("air.nu"));
-  const double steps_per_revolution = 2 * M_PI / (params.omega * s.dt * sc.time());
+  const double final_dt = s.dt_after > 0 ? s.dt_after : s.dt;
+  const double steps_per_revolution = 2 * M_PI / (params.omega * final_dt * sc.time());
   double subit = 0;
   for (int n : res.subiterations) subit += n;
   nlohmann::json j;
@@ -165,6 +168,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   j["extrapolate"] = c.boolean("cfd.extrapolate");
   j["coarse_levels"] = c.integer("cfd.coarse_levels");
   j["dt"] = s.dt;
+  j["dt_after"] = s.dt_after;
+  j["dt_after_angle_deg"] = s.dt_after_angle / deg;
   j["cells"] = {{"wing", res.wing_cells}, {"background", res.background_cells}};
   j["Re"] = sc.reynolds();
   j["steps"] = res.steps;

@@ -17,6 +17,15 @@ void add_cfd_keys(io::Schema& s) {
            "phase, where the wing meets its own wake).")
       .one_of({"rotating", "fixed"});
   s.real("cfd.dt", 0.05, "c_m/U_ref", "Physical time step (dual time stepping, BDF2).").positive();
+  s.real("cfd.dt_after", 0.0, "c_m/U_ref",
+         "> 0: the time step from revolution angle cfd.dt_after_angle on, reached by steps that at "
+         "most double (BDF2 on a variable step, docs/fluid.md); 0: cfd.dt throughout. For the "
+         "steady phase, where the flow changes slowly (docs/cfd.md).")
+      .at_least(0);
+  s.real("cfd.dt_after_angle", 180.0, "deg",
+         "Revolution angle from which cfd.dt_after applies (180: the unsteady phase of Table 2.1 "
+         "keeps cfd.dt).")
+      .at_least(0);
   s.real("cfd.end_angle", 180.0, "deg",
          "Revolution angle at which the run stops: 180 covers the unsteady phase (Table 2.1), 1080 "
          "the steady phase too (Table 2.2).")

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "flexfly/io/csv.hpp"
 
@@ -99,6 +100,31 @@ TEST(Run, CfdStopsOnSignalWithACheckpointToContinueFrom) {
   const auto c = flexfly::io::read_csv((continued / "forces.csv").string());
   EXPECT_GT(c.rows.size(), a.rows.size());
   EXPECT_GT(c.values("revolution_angle_deg").back(), angle);
+}
+
+// cfd.dt_after: from cfd.dt_after_angle on the step doubles until it reaches dt_after.
+TEST(Run, CfdTimeStepGrowsByDoublingAfterItsAngle) {
+  const fs::path dir = fs::temp_directory_path() / "flexfly_cfd_dt_after";
+  fs::remove_all(dir);
+  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=5 --set cfd.dt_after=0.2 --set cfd.dt_after_angle=0.05 --set "
+                        "cfd.subiterations=3 --set 'cfd.flow_vtk_angles=[]' --output " + dir.string()),
+            0);
+  const auto t = flexfly::io::read_csv((dir / "forces.csv").string()).values("t_s");
+  const auto a = flexfly::io::read_csv((dir / "forces.csv").string()).values("revolution_angle_deg");
+  ASSERT_GE(t.size(), 6u);
+  const double dt0 = t[1] - t[0];
+  std::vector<double> ratio;
+  for (std::size_t n = 2; n < t.size(); ++n) ratio.push_back((t[n] - t[n - 1]) / (t[n - 1] - t[n - 2]));
+  // dt 0.05 up to 0.05 deg (step 2 ends at 0.10 deg), then 0.1, then 0.2 to the end.
+  EXPECT_NEAR(ratio[0], 1.0, 1e-9);
+  EXPECT_GT(a[2], 0.05);
+  EXPECT_NEAR(ratio[1], 2.0, 1e-9);
+  EXPECT_NEAR(ratio[2], 2.0, 1e-9);
+  for (std::size_t n = 3; n < ratio.size(); ++n) EXPECT_NEAR(ratio[n], 1.0, 1e-9);
+  EXPECT_NEAR(t.back() - t[t.size() - 2], 4 * dt0, 1e-9 * dt0);
+  nlohmann::json j;
+  std::ifstream(dir / "summary.json") >> j;
+  EXPECT_EQ(j["dt_after"], 0.2);
 }
 
 TEST(Run, CfdRejectsFlappingKinematics) {

@@ -12,7 +12,7 @@ Vec3 wall_velocity(const Block& b, const BoundaryCondition& bc, int d, int i, in
   const Vec3 x0 = face_centre(b, b.x_n, d, i, j, k);
   if (ctx.order == 1) return (x1 - x0) / ctx.dt;
   const Vec3 xm = face_centre(b, b.x_nm1, d, i, j, k);
-  return (3 * x1 - 4 * x0 + xm) / (2 * ctx.dt);
+  return (ctx.bdf.a0 * x1 + ctx.bdf.a1 * x0 + ctx.bdf.a2 * xm) / ctx.dt;
 }
 
 namespace {
@@ -102,7 +102,7 @@ void fill_direction(std::vector<Block>& blocks, int d, const GhostContext& ctx) 
                     const double fn = 0.5 * (an[g1] + an[c0]);
                     if (ctx.order == 1) return (kk * a[c0] + fn / ctx.dt) / (1 / ctx.dt + kk);
                     const double fnm1 = 0.5 * (anm1[g1] + anm1[c0]);
-                    return (kk * a[c0] + (2 * fn - 0.5 * fnm1) / ctx.dt) / (1.5 / ctx.dt + kk);
+                    return (kk * a[c0] - (ctx.bdf.a1 * fn + ctx.bdf.a2 * fnm1) / ctx.dt) / (ctx.bdf.a0 / ctx.dt + kk);
                   };
                   if (ctx.order > 0) {
                     b.u[cg] = 2 * face(b.u, b.u_n, b.u_nm1) - b.u[cm];

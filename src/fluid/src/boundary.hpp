@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "flexfly/fluid/block.hpp"
+#include "time_scheme.hpp"
 
 namespace flexfly::fluid {
 
@@ -12,6 +13,7 @@ struct GhostContext {
   double time = 0;    // t(n+1)
   int order = 0;      // time-scheme order (0 steady, 1 BDF1, 2 BDF2): wall grid velocity
   double dt = 1;
+  Bdf bdf;            // coefficients of the step (time_scheme.hpp)
   State freestream{0, 0, 0, 0};
   // Run after the ghost cells are filled, before the residual that needs them: an overset
   // layer sets the fortified targets q_f from the current state here (empty: nothing).

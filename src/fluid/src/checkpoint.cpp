@@ -10,10 +10,12 @@
 namespace flexfly::fluid {
 namespace {
 
-// Version 2 adds the pressure of the previous level (the extrapolated first guess needs it);
-// version 1 files are still read, with that pressure taken equal to the current one.
+// Version 2 adds the pressure of the previous level (the extrapolated first guess needs it),
+// version 3 the length of the last step (variable-step BDF2); older files are still read, with
+// that pressure taken equal to the current one and the step unknown (0).
 constexpr std::uint64_t kMagicV1 = 0x31504b4344554c46ull;  // "FLUDCKP1"
-constexpr std::uint64_t kMagic = 0x32504b4344554c46ull;    // "FLUDCKP2"
+constexpr std::uint64_t kMagicV2 = 0x32504b4344554c46ull;  // "FLUDCKP2"
+constexpr std::uint64_t kMagic = 0x33504b4344554c46ull;    // "FLUDCKP3"
 
 template <class T>
 void put(std::ofstream& f, const T& v) {
@@ -47,7 +49,7 @@ void get_vec(std::ifstream& f, V& v, const std::string& path, const char* what) 
 }  // namespace
 
 void write_checkpoint_file(const std::string& path, const std::vector<Block>& blocks, double time, int step,
-                           bool last_good) {
+                           double dt_last, bool last_good) {
   // Written beside the target and renamed over it at the end: a run killed while writing
   // keeps its previous checkpoint whole.
   const std::string part = path + ".part";
@@ -56,6 +58,7 @@ void write_checkpoint_file(const std::string& path, const std::vector<Block>& bl
   put(f, kMagic);
   put(f, time);
   put(f, std::int64_t(step));
+  put(f, dt_last);
   put(f, std::uint64_t(blocks.size()));
   for (const auto& b : blocks) {
     put(f, std::int32_t(b.ni));
@@ -82,17 +85,20 @@ void write_checkpoint_file(const std::string& path, const std::vector<Block>& bl
   if (ec) throw InputError(fmt::format("{}: cannot rename to {}: {}", part, path, ec.message()));
 }
 
-void read_checkpoint_file(const std::string& path, std::vector<Block>& blocks, double& time, int& step) {
+void read_checkpoint_file(const std::string& path, std::vector<Block>& blocks, double& time, int& step,
+                          double& dt_last) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(fmt::format("{}: cannot open fluid checkpoint", path));
   std::uint64_t magic = 0, nb = 0;
   std::int64_t st = 0;
   get(f, magic, path);
-  if (magic != kMagic && magic != kMagicV1)
+  if (magic != kMagic && magic != kMagicV2 && magic != kMagicV1)
     throw InputError(fmt::format("{}: not a flexfly fluid checkpoint", path));
   get(f, time, path);
   get(f, st, path);
   step = int(st);
+  dt_last = 0;
+  if (magic == kMagic) get(f, dt_last, path);
   get(f, nb, path);
   if (nb != blocks.size())
     throw InputError(fmt::format("{}: expected {} blocks, found {}", path, blocks.size(), nb));

@@ -119,7 +119,7 @@ bool fine_neighbour(const Block& b, std::size_t c, int idx, int d, int s, double
 // face's two blocks are computed once and threads write disjoint coarse cells.
 void build_first_level(const Block& b, const FluidSettings& s, const TimeContext& tc, CoarseLevel& l) {
   const double tau_fac = 1.0 + 1.0 / s.cfl;
-  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
+  const double time_fac = tc.bdf.a0 / tc.dt;
 #pragma omp parallel for schedule(static) if (b.interior_cells() >= kParallelMinCells)
   for (int K = 0; K < l.nk; ++K)
     for (int J = 0; J < l.nj; ++J)
@@ -387,7 +387,7 @@ void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, C
   v_cycle(h.levels, 0);
   // Prolongation z = P e, and the residual left to LU-SGS: -(b - A1 z) = R + A1 z.
   const double tau_fac = 1.0 + 1.0 / s.cfl;
-  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
+  const double time_fac = tc.bdf.a0 / tc.dt;
   const bool par = b.interior_cells() >= kParallelMinCells;
 #pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nk; ++k)

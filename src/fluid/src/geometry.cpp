@@ -160,7 +160,7 @@ double swept_volume(const Block& b, const std::vector<Vec3>& x0, const std::vect
 }
 }  // namespace
 
-void compute_grid_fluxes(Block& b, int order, double dt) {
+void compute_grid_fluxes(Block& b, int order, double dt, const Bdf& bdf) {
   const int ng = Block::ng;
   if (order == 0) {
     for (int d = 0; d < 3; ++d) std::fill(b.wf[d].begin(), b.wf[d].end(), 0.0);
@@ -176,8 +176,9 @@ void compute_grid_fluxes(Block& b, int order, double dt) {
           if (order == 1) {
             b.wf[d][c] = s1 / dt;
           } else {
+            // a0 V(n+1) + a1 V(n) + a2 V(n-1) = a0 s1 - a2 s0 summed over the faces (a0 + a1 + a2 = 0).
             const double s0 = swept_volume(b, b.x_nm1, b.x_n, d, i, j, k);
-            b.wf[d][c] = (3 * s1 - s0) / (2 * dt);
+            b.wf[d][c] = (bdf.a0 * s1 - bdf.a2 * s0) / dt;
           }
         }
       }

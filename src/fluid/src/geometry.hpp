@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "flexfly/fluid/block.hpp"
+#include "time_scheme.hpp"
 
 namespace flexfly::fluid {
 
@@ -27,8 +28,9 @@ void fill_all_ghost_nodes(std::vector<Block>& blocks);
 void compute_geometry(Block& b);
 
 // Grid volume fluxes wf of every face from the swept volumes of the node levels:
-// order 1: dV(n+1/2)/dt; order 2: (3 dV(n+1/2) - dV(n-1/2)) / (2 dt); static: zero.
-void compute_grid_fluxes(Block& b, int order, double dt);
+// order 1: dV(n+1/2)/dt; order 2: (a0 dV(n+1/2) - a2 dV(n-1/2)) / dt with the BDF2 coefficients
+// of the step (constant step: (3 dV(n+1/2) - dV(n-1/2)) / (2 dt)); static: zero.
+void compute_grid_fluxes(Block& b, int order, double dt, const Bdf& bdf);
 
 // First interior cell with volume <= 0 as (i, j, k), or false when there is none.
 bool find_bad_volume(const Block& b, int& i, int& j, int& k, double& volume);

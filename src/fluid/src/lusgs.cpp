@@ -54,7 +54,7 @@ void lusgs_solve(Block& b, const FluidSettings& s, const TimeContext& tc) {
   const int ni = b.ni, nj = b.nj, nk = b.nk;
   const double beta = s.beta;
   const double tau_fac = 1.0 + 1.0 / s.cfl;
-  const double time_fac = tc.order == 2 ? 1.5 / tc.dt : tc.order == 1 ? 1.0 / tc.dt : 0.0;
+  const double time_fac = tc.bdf.a0 / tc.dt;
   const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
   const int nplanes = nj + nk - 1;
 #pragma omp parallel if (b.interior_cells() >= kParallelMinCells)

@@ -247,8 +247,8 @@ ResidualNorms compute_residual(Block& b, const FluidSettings& s, const TimeConte
           const std::size_t c = b.cell(i, j, k);
           const double V = b.vol[c];
           if (tc.order == 2) {
-            const double a = 1.5 * V * inv_dt, bb = -2.0 * b.vol_n[c] * inv_dt,
-                         cc = 0.5 * b.vol_nm1[c] * inv_dt;
+            const double a = tc.bdf.a0 * V * inv_dt, bb = tc.bdf.a1 * b.vol_n[c] * inv_dt,
+                         cc = tc.bdf.a2 * b.vol_nm1[c] * inv_dt;
             b.ru[c] += a * b.u[c] + bb * b.u_n[c] + cc * b.u_nm1[c];
             b.rv[c] += a * b.v[c] + bb * b.v_n[c] + cc * b.v_nm1[c];
             b.rw[c] += a * b.w[c] + bb * b.w_n[c] + cc * b.w_nm1[c];

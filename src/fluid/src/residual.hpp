@@ -3,12 +3,14 @@
 // + sigma V (q - q_f), for the pseudo-time system V dq/dtau = -R; and the implicit LU-SGS
 // relaxation of that system.
 #include "flexfly/fluid/block.hpp"
+#include "time_scheme.hpp"
 
 namespace flexfly::fluid {
 
 struct TimeContext {
   int order = 0;  // 0 steady, 1 BDF1, 2 BDF2
   double dt = 1;
+  Bdf bdf;        // coefficients of the step (time_scheme.hpp)
 };
 
 struct ResidualNorms {

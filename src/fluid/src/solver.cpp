@@ -14,6 +14,12 @@
 #include "residual.hpp"
 
 namespace flexfly::fluid {
+namespace {
+// Time-derivative coefficients of the step in progress.
+Bdf step_bdf(const FluidSolver& s) {
+  return bdf_coefficients(s.time_order(), s.settings().dt, s.last_time_step());
+}
+}  // namespace
 
 FluidSolver::FluidSolver(FluidSettings settings)
     : s_(std::move(settings)), krylov_(std::make_unique<KrylovWorkspace>()) {}
@@ -47,6 +53,11 @@ void FluidSolver::connect(int a, BlockFace fa, int b) {
   block(a).bc[std::size_t(fa)] = bc;
   bc.neighbour = a;
   block(b).bc[std::size_t(fa ^ 1)] = bc;
+}
+
+void FluidSolver::set_time_step(double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw InputError(fmt::format("fluid: time step must be > 0 (found {})", dt));
+  s_.dt = dt;
 }
 
 int FluidSolver::time_order() const {
@@ -139,6 +150,7 @@ void FluidSolver::initialise(const std::function<State(const Vec3& x)>& q0) {
     b.w_nm1 = b.w;
   }
   time_ = 0;
+  dt_last_ = 0;
   step_ = 0;
   update_sources(0);
   initialised_ = true;
@@ -150,6 +162,7 @@ void FluidSolver::update_ghosts() {
   ctx.time = time_;
   ctx.order = time_order();
   ctx.dt = s_.dt;
+  ctx.bdf = step_bdf(*this);
   ctx.freestream = {s_.freestream_pressure, s_.freestream_velocity.x(), s_.freestream_velocity.y(),
                     s_.freestream_velocity.z()};
   ctx.receivers = receivers_;
@@ -158,7 +171,7 @@ void FluidSolver::update_ghosts() {
 
 double FluidSolver::residual_rms() {
   update_ghosts();
-  TimeContext tc{time_order(), s_.dt};
+  TimeContext tc{time_order(), s_.dt, step_bdf(*this)};
   double sum = 0;
   std::size_t cells = 0;
   for (auto& b : blocks_) {
@@ -174,7 +187,7 @@ void FluidSolver::fail(const std::string& what, int b, int i, int j, int k, int 
   if (!s_.failure_dir.empty()) {
     std::filesystem::create_directories(s_.failure_dir);
     const std::string path = (std::filesystem::path(s_.failure_dir) / "fluid_last_good.chk").string();
-    write_checkpoint_file(path, blocks_, time_, step_, true);
+    write_checkpoint_file(path, blocks_, time_, step_, dt_last_, true);
     where = fmt::format("; last good state (t = {:.6g}, step {}) written to {}", time_, step_, path);
   }
   throw SolverError(fmt::format("fluid: {} at step {} (t = {:.6g}), sub-iteration {}, block '{}' cell (i, j, k) = "
@@ -185,11 +198,12 @@ void FluidSolver::fail(const std::string& what, int b, int i, int j, int k, int 
 
 StepReport FluidSolver::relax(int max_iterations, double t_new) {
   StepReport rep;
-  TimeContext tc{time_order(), s_.dt};
+  TimeContext tc{time_order(), s_.dt, step_bdf(*this)};
   GhostContext ctx;
   ctx.time = t_new;
   ctx.order = tc.order;
   ctx.dt = s_.dt;
+  ctx.bdf = tc.bdf;
   ctx.freestream = {s_.freestream_pressure, s_.freestream_velocity.x(), s_.freestream_velocity.y(),
                     s_.freestream_velocity.z()};
   ctx.receivers = receivers_;
@@ -269,6 +283,7 @@ StepReport FluidSolver::relax(int max_iterations, double t_new) {
 }
 
 void FluidSolver::extrapolate_state() {
+  const double w = dt_last_ > 0 ? s_.dt / dt_last_ : 1.0;  // linear in time through levels n-1 and n
   for (auto& b : blocks_) {
     const int ni = b.ni, nj = b.nj, nk = b.nk;
 #pragma omp parallel for schedule(static) if (b.interior_cells() >= kParallelMinCells)
@@ -278,10 +293,10 @@ void FluidSolver::extrapolate_state() {
           const std::size_t c = b.cell(i, j, k);
           // Fringe and hole cells are set by the fortified term (frozen holes must keep q_f).
           if (b.iblank[c] != 1) continue;
-          b.p[c] = 2 * b.p_n[c] - b.p_nm1[c];
-          b.u[c] = 2 * b.u_n[c] - b.u_nm1[c];
-          b.v[c] = 2 * b.v_n[c] - b.v_nm1[c];
-          b.w[c] = 2 * b.w_n[c] - b.w_nm1[c];
+          b.p[c] = b.p_n[c] + w * (b.p_n[c] - b.p_nm1[c]);
+          b.u[c] = b.u_n[c] + w * (b.u_n[c] - b.u_nm1[c]);
+          b.v[c] = b.v_n[c] + w * (b.v_n[c] - b.v_nm1[c]);
+          b.w[c] = b.w_n[c] + w * (b.w_n[c] - b.w_nm1[c]);
         }
   }
 }
@@ -291,6 +306,10 @@ StepReport FluidSolver::step() {
   if (s_.steady) throw InputError("fluid: step() on a steady problem; use solve_steady()");
   validate(s_);
   const double t_new = time_ + s_.dt;
+  if (time_order() == 2 && dt_last_ > 0 && s_.dt / dt_last_ >= kMaxBdf2StepRatio)
+    throw InputError(fmt::format("fluid: time step {:.6g} after {:.6g}: ratio {:.3g} >= {} makes BDF2 unstable; grow "
+                                 "the step more gradually",
+                                 s_.dt, dt_last_, s_.dt / dt_last_, kMaxBdf2StepRatio));
   for (auto& b : blocks_) {
     std::swap(b.x_nm1, b.x_n);
     b.x_n = b.x;
@@ -314,12 +333,13 @@ StepReport FluidSolver::step() {
       b.set_interior_nodes(cur);
     }
     update_geometry(true);
-    for (auto& b : blocks_) compute_grid_fluxes(b, time_order(), s_.dt);
+    for (auto& b : blocks_) compute_grid_fluxes(b, time_order(), s_.dt, step_bdf(*this));
   }
   update_sources(t_new);
   if (s_.extrapolate && step_ > 0) extrapolate_state();
   StepReport rep = relax(s_.max_subiterations, t_new);
   time_ = t_new;
+  dt_last_ = s_.dt;
   ++step_;
   rep.step = step_;
   rep.time = time_;
@@ -340,12 +360,12 @@ StepReport FluidSolver::solve_steady(int max_iterations) {
 }
 
 void FluidSolver::write_checkpoint(const std::string& path) const {
-  write_checkpoint_file(path, blocks_, time_, step_, false);
+  write_checkpoint_file(path, blocks_, time_, step_, dt_last_, false);
 }
 
 void FluidSolver::read_checkpoint(const std::string& path) {
   if (!initialised_) throw InputError("fluid: read_checkpoint() before initialise()");
-  read_checkpoint_file(path, blocks_, time_, step_);
+  read_checkpoint_file(path, blocks_, time_, step_, dt_last_);
   fill_all_ghost_nodes(blocks_);
   for (auto& b : blocks_) compute_geometry(b);
   update_sources(time_);

@@ -12,6 +12,7 @@ std::vector<CheckResult> verify_fluid(const SuiteOptions& opt) {
   add(verify_cavity(opt));
   add(verify_taylor_green(opt));
   add(verify_stokes(opt));
+  add(verify_time_order(opt));
   add(verify_farfield(opt));
   add(verify_flat_plate(opt));
   if (opt.full) {

@@ -1,7 +1,8 @@
 // Check 1: a uniform stream must stay uniform on a randomly deforming, rotating and
 // translating grid (discrete geometric conservation law, Thomas & Lombard 1979, AIAA J.
 // 17:1030). Exact in exact arithmetic here: the face vectors of every cell sum to zero and the
-// grid fluxes are BDF2-weighted swept volumes, so the error is round-off.
+// grid fluxes are BDF2-weighted swept volumes, so the error is round-off. Run twice: with a
+// constant step, and with steps alternating between dt and 2 dt (variable-step BDF2 weights).
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -11,11 +12,13 @@
 #include "flexfly/fluid/verify.hpp"
 
 namespace flexfly::fluid {
+namespace {
 
-std::vector<CheckResult> verify_freestream(const SuiteOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const int n = opt.full ? 16 : 10;
-  const int steps = 50;
+struct FreestreamError {
+  double u = 0, p = 0;
+};
+
+FreestreamError run_freestream(int n, int steps, bool variable_step) {
   FluidSettings s;
   s.reynolds = 50;
   s.dt = 0.05;
@@ -48,23 +51,43 @@ std::vector<CheckResult> verify_freestream(const SuiteOptions& opt) {
       cur[m] = R * (ref[m] + 0.15 * h * std::sin(4 * t + phase[m]) * dir[m] - Vec3(0.5, 0.5, 0.5)) + T;
   });
   solver.initialise([&](const Vec3&) { return State{p_inf, U.x(), U.y(), U.z()}; });
-  for (int k = 0; k < steps; ++k) solver.step();
-  double err_u = 0, err_p = 0;
+  for (int k = 0; k < steps; ++k) {
+    if (variable_step) solver.set_time_step(k % 2 == 0 ? s.dt : 2 * s.dt);
+    solver.step();
+  }
+  FreestreamError e;
   const Block& bl = solver.block(0);
   for (int k = 0; k < bl.nk; ++k)
     for (int j = 0; j < bl.nj; ++j)
       for (int i = 0; i < bl.ni; ++i) {
         const std::size_t c = bl.cell(i, j, k);
-        err_u = std::max(err_u, (Vec3(bl.u[c], bl.v[c], bl.w[c]) - U).norm());
-        err_p = std::max(err_p, std::abs(bl.p[c] - p_inf));
+        e.u = std::max(e.u, (Vec3(bl.u[c], bl.v[c], bl.w[c]) - U).norm());
+        e.p = std::max(e.p, std::abs(bl.p[c] - p_inf));
       }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string note = fmt::format(
-      "{}{}^3 randomly perturbed grid, nodes deforming (0.15 h), rotating and translating; {} BDF2 steps "
-      "of dt = {}, {} LU-SGS sub-iterations each; max |p - p_inf| = {:.2e}; {:.1f} s",
-      opt.full ? "" : "quick: ", n, steps, s.dt, s.max_subiterations, err_p, wall);
+  return e;
+}
+
+}  // namespace
+
+std::vector<CheckResult> verify_freestream(const SuiteOptions& opt) {
+  const int n = opt.full ? 16 : 10;
+  const int steps = 50;
   const std::string src = "exact: uniform flow is a solution; discrete GCL (Thomas & Lombard 1979)";
-  return {check_max("fluid.freestream.max_velocity_error", err_u, 1e-10, src, note)};
+  std::vector<CheckResult> rows;
+  for (const bool variable : {false, true}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FreestreamError e = run_freestream(n, steps, variable);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string note = fmt::format(
+        "{}{}^3 randomly perturbed grid, nodes deforming (0.15 h), rotating and translating; {} BDF2 steps "
+        "{}, 4 LU-SGS sub-iterations each; max |p - p_inf| = {:.2e}; {:.1f} s",
+        opt.full ? "" : "quick: ", n, steps, variable ? "alternating dt = 0.05 and 0.1 (step ratios 2, 1/2)" : "of dt = 0.05",
+        e.p, wall);
+    rows.push_back(check_max(variable ? "fluid.freestream.variable_step.max_velocity_error"
+                                      : "fluid.freestream.max_velocity_error",
+                             e.u, 1e-10, src, note));
+  }
+  return rows;
 }
 
 }  // namespace flexfly::fluid

@@ -9,24 +9,11 @@
 
 #include "flexfly/fluid/solver.hpp"
 #include "flexfly/fluid/verify.hpp"
+#include "verify_cases.hpp"
 
 namespace flexfly::fluid {
 
-std::vector<CheckResult> verify_stokes(const SuiteOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double re = 200, omega = 1.0, k = std::sqrt(omega * re / 2), delta = 1 / k;
-  const double period = 2 * M_PI / omega;
-  const int nj = opt.full ? 96 : 48, steps_per_period = opt.full ? 200 : 100;
-  const double ly = 10 * delta;
-  FluidSettings s;
-  s.reynolds = re;
-  s.dt = period / steps_per_period;
-  s.beta = 1.0;
-  s.cfl = 1e3;
-  s.max_subiterations = 100;
-  s.krylov_dim = 30;
-  s.residual_drop = 1e-5;
-  s.residual_abs = 1e-9;
+FluidSolver stokes_layer(const FluidSettings& s, int nj, double ly, double omega) {
   FluidSolver solver(s);
   // One cell across x and z (periodic), clustered to the wall in y.
   const double dx = 0.05 * ly;
@@ -45,6 +32,25 @@ std::vector<CheckResult> verify_stokes(const SuiteOptions& opt) {
   BoundaryCondition top;
   top.type = BcType::symmetry;
   solver.set_bc(0, jmax, top);
+  return solver;
+}
+
+std::vector<CheckResult> verify_stokes(const SuiteOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double re = 200, omega = 1.0, k = std::sqrt(omega * re / 2), delta = 1 / k;
+  const double period = 2 * M_PI / omega;
+  const int nj = opt.full ? 96 : 48, steps_per_period = opt.full ? 200 : 100;
+  const double ly = 10 * delta;
+  FluidSettings s;
+  s.reynolds = re;
+  s.dt = period / steps_per_period;
+  s.beta = 1.0;
+  s.cfl = 1e3;
+  s.max_subiterations = 100;
+  s.krylov_dim = 30;
+  s.residual_drop = 1e-5;
+  s.residual_abs = 1e-9;
+  FluidSolver solver = stokes_layer(s, nj, ly, omega);
   auto exact = [=](double y, double t) { return std::exp(-k * y) * std::cos(omega * t - k * y); };
   // Start on the periodic state, so that no start-up transient has to decay.
   solver.initialise([&](const Vec3& x) { return State{0, exact(x.y(), 0), 0, 0}; });

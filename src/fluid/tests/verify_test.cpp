@@ -23,5 +23,6 @@ TEST(FluidVerifyQuick, ManufacturedSolutionOrder) { expect_all(verify_mms(SuiteO
 TEST(FluidVerifyQuick, LidDrivenCavity) { expect_all(verify_cavity(SuiteOptions{})); }
 TEST(FluidVerifyQuick, TaylorGreen) { expect_all(verify_taylor_green(SuiteOptions{})); }
 TEST(FluidVerifyQuick, StokesSecondProblem) { expect_all(verify_stokes(SuiteOptions{})); }
+TEST(FluidVerifyQuick, TemporalOrderConstantAndVariableStep) { expect_all(verify_time_order(SuiteOptions{})); }
 TEST(FluidVerifyQuick, VortexLeavesThroughFarField) { expect_all(verify_farfield(SuiteOptions{})); }
 TEST(FluidVerifyQuick, FlatPlateWallShear) { expect_all(verify_flat_plate(SuiteOptions{})); }

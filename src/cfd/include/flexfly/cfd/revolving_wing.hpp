@@ -45,6 +45,8 @@ struct RevolvingCfdSettings {
   RevolvingGrid grid;
   bool rotating_background = true;
   double dt = 0.05;              // physical time step, c_m / U_ref
+  double dt_after = 0;           // > 0: the step from dt_after_angle on (reached by at most doubling)
+  double dt_after_angle = M_PI;  // rad
   double end_angle = M_PI;       // revolution angle at which the run stops (rad)
   double beta = 5;               // artificial compressibility
   double cfl = 1e3;              // pseudo-time CFL

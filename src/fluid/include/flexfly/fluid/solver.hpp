@@ -71,6 +71,9 @@ public:
 
   // One physical time step (moves the grid when a motion is set).
   StepReport step();
+  // Time step of the steps to come (settings().dt until then). BDF2 then runs on a variable
+  // step; the ratio to the last step must stay below 2.414 (step() throws InputError).
+  void set_time_step(double dt);
   // Steady problem: pseudo-time iterations until residual drop / absolute level / max_iter.
   StepReport solve_steady(int max_iterations);
 
@@ -94,6 +97,8 @@ public:
 
   // Time-scheme order of the step in progress or last done: 0 steady, 1 BDF1, 2 BDF2.
   int time_order() const;
+  // Length of the last step done (0 before the first; from a checkpoint, the step that led to it).
+  double last_time_step() const { return dt_last_; }
 
 private:
   void update_geometry(bool moved);
@@ -109,6 +114,7 @@ private:
   ReceiverUpdate receivers_;
   std::unique_ptr<KrylovWorkspace> krylov_;  // Newton-Krylov vectors, kept between steps
   double time_ = 0;
+  double dt_last_ = 0;  // the last step's length (the step ratio of BDF2)
   int step_ = 0;
   bool initialised_ = false;
 };

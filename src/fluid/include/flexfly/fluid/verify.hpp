@@ -1,7 +1,9 @@
 #pragma once
 // Verification suite of the fluid solver (`flexfly verify fluid`): free stream on a moving
 // grid (GCL), manufactured solution (observed order), lid-driven cavity (Ghia et al. 1982),
-// Taylor-Green decay, Stokes' second problem, a vortex leaving through the far field. Quick variant when opt.full is false.
+// Taylor-Green decay, Stokes' second problem, temporal order of BDF2 (constant and variable
+// step), a vortex leaving through the far field, the flat-plate wall shear. Quick variant when
+// opt.full is false.
 #include <vector>
 
 #include "flexfly/core/check.hpp"
@@ -16,6 +18,7 @@ std::vector<CheckResult> verify_mms(const SuiteOptions& opt);
 std::vector<CheckResult> verify_cavity(const SuiteOptions& opt);
 std::vector<CheckResult> verify_taylor_green(const SuiteOptions& opt);
 std::vector<CheckResult> verify_stokes(const SuiteOptions& opt);
+std::vector<CheckResult> verify_time_order(const SuiteOptions& opt);
 std::vector<CheckResult> verify_farfield(const SuiteOptions& opt);
 std::vector<CheckResult> verify_flat_plate(const SuiteOptions& opt);
 // Slow: run by verify_fluid only when opt.full is set.
