@@ -143,7 +143,14 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
     for (std::size_t n = 0; n < ref.size(); ++n) cur[n] = R * ref[n];
   });
   flow.initialise([](const Vec3&) { return fluid::State{0, 0, 0, 0}; });
-  if (!s.restart.empty()) flow.read_checkpoint(s.restart);
+  if (!s.restart.empty()) {
+    flow.read_checkpoint(s.restart);
+    // Past the switch angle a restart goes on with the step that led to the checkpoint, as the
+    // straight run would (the loop below then grows it on to dt_after as before).
+    const double last = flow.solver().last_time_step();
+    const double angle = model::revolving_angle(kin, flow.solver().time() * sc.time());
+    if (s.dt_after > 0 && last > 0 && angle >= s.dt_after_angle - 1e-12) flow.solver().set_time_step(last);
+  }
 
   RevolvingCfdResult res;
   res.wing_cells = flow.solver().block(w).interior_cells();

@@ -102,12 +102,20 @@ TEST(Run, CfdStopsOnSignalWithACheckpointToContinueFrom) {
   EXPECT_GT(c.values("revolution_angle_deg").back(), angle);
 }
 
-// cfd.dt_after: from cfd.dt_after_angle on the step doubles until it reaches dt_after.
+// cfd.dt_after: from cfd.dt_after_angle on the step doubles until it reaches dt_after; a restart
+// past the switch goes on with the same steps.
 TEST(Run, CfdTimeStepGrowsByDoublingAfterItsAngle) {
-  const fs::path dir = fs::temp_directory_path() / "flexfly_cfd_dt_after";
-  fs::remove_all(dir);
-  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=5 --set cfd.dt_after=0.2 --set cfd.dt_after_angle=0.05 --set "
-                        "cfd.subiterations=3 --set 'cfd.flow_vtk_angles=[]' --output " + dir.string()),
+  const fs::path tmp = fs::temp_directory_path();
+  const fs::path dir = tmp / "flexfly_cfd_dt_after", first = tmp / "flexfly_cfd_dt_first",
+                 restarted = tmp / "flexfly_cfd_dt_restarted";
+  for (const auto& d : {dir, first, restarted}) fs::remove_all(d);
+  const std::string set = " --set cfd.dt_after=0.2 --set cfd.dt_after_angle=0.05 --set cfd.subiterations=3 --set "
+                          "'cfd.flow_vtk_angles=[]' --set cfd.checkpoint_steps=0";
+  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=5" + set + " --output " + dir.string()), 0);
+  // Stops after step 4 (1.57 deg), taken with dt 0.2.
+  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=1" + set + " --output " + first.string()), 0);
+  ASSERT_EQ(run_flexfly("run --set cfd.end_angle=5" + set + " --set cfd.restart=" + (first / "checkpoint.chk").string() +
+                        " --output " + restarted.string()),
             0);
   const auto t = flexfly::io::read_csv((dir / "forces.csv").string()).values("t_s");
   const auto a = flexfly::io::read_csv((dir / "forces.csv").string()).values("revolution_angle_deg");
@@ -125,6 +133,14 @@ TEST(Run, CfdTimeStepGrowsByDoublingAfterItsAngle) {
   nlohmann::json j;
   std::ifstream(dir / "summary.json") >> j;
   EXPECT_EQ(j["dt_after"], 0.2);
+  // The same step lengths after the restart; the first step's forces as in the straight run (to
+  // 1e-9 as in the test above: with 3 sub-iterations the restart is not bit for bit, differences
+  // of 1e-11 at its first step grow to 1e-9 at the second).
+  const auto r = flexfly::io::read_csv((restarted / "forces.csv").string());
+  ASSERT_EQ(r.rows.size(), t.size());
+  for (std::size_t n = 0; n < t.size(); ++n) EXPECT_NEAR(r.values("t_s")[n], t[n], 1e-12) << n;
+  const double cv = flexfly::io::read_csv((dir / "forces.csv").string()).values("Cv")[5];
+  EXPECT_NEAR(r.values("Cv")[5], cv, 1e-9 * std::abs(cv));
 }
 
 TEST(Run, CfdRejectsFlappingKinematics) {
