@@ -78,6 +78,28 @@ Scales revolving_scales(const model::Planform& wing, const model::RevolvingParam
   return s;
 }
 
+overset::BackgroundSettings revolving_background(const overset::Block& wing_grid, const Vec3& pivot,
+                                                 const RevolvingCfdSettings& s, double c, double R) {
+  std::vector<overset::Block> covered{wing_grid};
+  if (!s.rotating_background && !s.swept_core)
+    throw InputError("cfd: a fixed background needs the swept core (the wing leaves a core that holds it only)");
+  if (s.swept_core) {
+    // The core holds the wing grid at every position it takes (every 5 deg, one turn at most):
+    // ahead of it for a fixed background, behind it for one that turns with the wing, where
+    // the wake of the earlier positions stays.
+    const double swept = std::min(s.end_angle, 2 * M_PI);
+    const double sense = s.rotating_background ? -1 : 1;
+    for (double a = 0; a < swept + 0.1; a += 5 * M_PI / 180) {
+      overset::Block p = wing_grid;
+      const Mat3 turn = rot_z(sense * std::min(a, swept));
+      for (Vec3& x : p.x) x = pivot + turn * (x - pivot);
+      covered.push_back(std::move(p));
+    }
+  }
+  return overset::background_around(covered, s.grid.background_margin * c, s.grid.background_spacing * c,
+                                    s.grid.background_ratio, s.grid.far_field * R);
+}
+
 RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::RevolvingParams& kin, double rho,
                                      double nu, const RevolvingCfdSettings& s, const RevolvingStepCallback& on_step,
                                      const std::vector<quasisteady::Sample>& earlier,
@@ -94,19 +116,8 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
   const overset::WingGridGenerator gen(wing, s.grid.wing);
   overset::Block wb = gen.generate();
   overset::transform(wb, overset::revolving_wing_rotation(kin.aoa, 0), kin.pivot);
-  std::vector<overset::Block> covered{wb};
-  if (!s.rotating_background) {
-    // The core holds the wing grid at every position of the run (every 5 deg, one turn at most).
-    const double swept = std::min(s.end_angle, 2 * M_PI);
-    for (double a = 0; a < swept + 0.1; a += 5 * M_PI / 180) {
-      overset::Block p = wb;
-      for (Vec3& x : p.x) x = kin.pivot + rot_z(std::min(a, swept)) * (x - kin.pivot);
-      covered.push_back(std::move(p));
-    }
-  }
-  const overset::Block bg = overset::make_background_grid(
-      overset::background_around(covered, s.grid.background_margin * c, s.grid.background_spacing * c,
-                                 s.grid.background_ratio, s.grid.far_field * wing.R()));
+  const overset::Block bg =
+      overset::make_background_grid(revolving_background(wb, kin.pivot, s, c, wing.R()));
 
   fluid::FluidSettings fs;
   fs.reynolds = sc.reynolds();
@@ -158,7 +169,8 @@ RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::R
   log::info("cfd: revolving wing, Re = {:.0f}, AoA {:.1f} deg; wing grid {} cells, background {} cells ({}); "
             "dt = {} c_m/U_ref, up to {} sub-iterations per step",
             fs.reynolds, kin.aoa * 180 / M_PI, res.wing_cells, res.background_cells,
-            rotating ? "turning with the wing" : "fixed, assembly every step", s.dt, s.max_subiterations);
+            rotating ? (s.swept_core ? "turning with the wing, core holding the swept region" : "turning with the wing")
+                     : "fixed, assembly every step", s.dt, s.max_subiterations);
   log::info("cfd: overset assembly: {}", flow.assembly().report.summary());
 
   const double omega = kin.omega;

@@ -98,6 +98,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   cfd::RevolvingCfdSettings s;
   s.grid = cfd::revolving_grid_level(c.string("cfd.grid"));
   s.rotating_background = c.string("cfd.background") == "rotating";
+  const std::string core = c.string("cfd.background_core");
+  s.swept_core = core == "swept" || (core == "auto" && !s.rotating_background);
   s.dt = c.real("cfd.dt");
   s.dt_after = c.real("cfd.dt_after");
   s.dt_after_angle = c.real("cfd.dt_after_angle") * deg;
@@ -128,7 +130,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
     csv.row(row(earlier[n], before.viscous[n], before.subiterations[n], before.residual[n]));
   const StopOnSignal stop;
   s.stop = &stop.requested();
-  Progress progress(fmt::format("cfd AoA {:g}", aoa_deg), time_at_angle(params, s.end_angle));
+  Progress progress(fmt::format("cfd AoA {:g}", aoa_deg), time_at_angle(params, s.end_angle), true,
+                    earlier.empty() ? 0.0 : earlier.back().t);
   const auto res = cfd::run_revolving_cfd(
       wing, params, c.real("air.rho"), c.real("air.nu"), s,
       [&](const quasisteady::Sample& q, const cfd::ViscousShare& v, int, int subit, double residual) {
@@ -162,6 +165,7 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   j["aoa_deg"] = aoa_deg;
   j["grid"] = c.string("cfd.grid");
   j["background"] = c.string("cfd.background");
+  j["background_core"] = s.swept_core ? "swept" : "wing";
   j["interpolation"] = c.string("cfd.interpolation");
   j["overlap_layers"] = c.integer("cfd.overlap_layers");
   j["coupling"] = c.string("cfd.coupling");

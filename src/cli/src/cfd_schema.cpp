@@ -16,6 +16,13 @@ void add_cfd_keys(io::Schema& s) {
            "holds the whole swept region and the assembly is redone every step (for the steady "
            "phase, where the wing meets its own wake).")
       .one_of({"rotating", "fixed"});
+  s.string("cfd.background_core", "auto",
+           "What the background's uniform core holds: wing (the wing grid only; the wake shed more "
+           "than about a chord behind the wing goes to cells that coarsen away from it), swept (the "
+           "whole region the wing grid sweeps, one turn at most: the wake of earlier revolutions "
+           "stays on the fine core; more cells, and with a rotating background still one overset "
+           "assembly), auto (wing for a rotating background, swept for a fixed one, which needs it).")
+      .one_of({"auto", "wing", "swept"});
   s.real("cfd.dt", 0.05, "c_m/U_ref", "Physical time step (dual time stepping, BDF2).").positive();
   s.real("cfd.dt_after", 0.0, "c_m/U_ref",
          "> 0: the time step from revolution angle cfd.dt_after_angle on, reached by steps that at "

@@ -149,3 +149,13 @@ TEST(Run, CfdRejectsFlappingKinematics) {
   EXPECT_NE(run_flexfly("run --set kinematics.type=flapping --output " + dir.string()), 0);
   EXPECT_FALSE(fs::exists(dir));
 }
+
+// A fixed background whose core holds the wing grid only would lose the wing after a few steps.
+TEST(Run, CfdRejectsAFixedBackgroundWithoutTheSweptCore) {
+  const fs::path dir = fs::temp_directory_path() / "flexfly_cfd_bad_core";
+  fs::remove_all(dir);
+  EXPECT_NE(run_flexfly("run --set cfd.background=fixed --set cfd.background_core=wing --set cfd.end_angle=0.1 "
+                        "--output " + dir.string()),
+            0);
+  fs::remove_all(dir);
+}

@@ -18,12 +18,15 @@ std::string format_duration(double s) {
   return fmt::format("{}h{:02d}m", t / 3600, static_cast<int>((t % 3600) / 60));
 }
 
-Progress::Progress(std::string label, double total, bool enabled)
-    : label_(std::move(label)), total_(total), enabled_(enabled),
+Progress::Progress(std::string label, double total, bool enabled, double begin)
+    : label_(std::move(label)), total_(total), begin_(begin), enabled_(enabled),
       tty_(isatty(fileno(stderr)) != 0), start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-Progress::~Progress() { finish(); }
+// Left without finish() (an exception): clear the bar but do not report the loop as done.
+Progress::~Progress() {
+  if (enabled_ && !finished_ && tty_) std::fprintf(stderr, "\r\033[K");
+}
 
 void Progress::update(double done, const std::string& extra) {
   if (!enabled_ || finished_) return;
@@ -33,7 +36,8 @@ void Progress::update(double done, const std::string& extra) {
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double frac = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 0.0;
-  const double left = frac > 0 ? elapsed * (1 - frac) / frac : -1;
+  const double rate = done > begin_ ? (done - begin_) / elapsed : 0;
+  const double left = rate > 0 ? (total_ - std::min(done, total_)) / rate : -1;
   if (tty_) {
     const int width = 30, filled = static_cast<int>(frac * width);
     std::fprintf(stderr, "\r%s [%s%s] %5.1f%% left %s %s\033[K", label_.c_str(),

@@ -7,11 +7,12 @@
 // Two ways to move the grids (`rotating_background`):
 //  - true (default): the background turns with the wing about the revolution axis. The whole
 //    grid system moves as one rigid body, so the overset connectivity is computed once and is
-//    exact at every step; the background's fine core only has to hold the wing grid. The wake
-//    shed more than about a chord behind the wing leaves the fine core.
-//  - false: the background is fixed and its fine core holds the whole swept annulus; the
-//    assembly is redone at every step. The right choice for the steady phase (720-1080 deg),
-//    where the wing meets the wake of its earlier revolutions.
+//    exact at every step. Its fine core holds the wing grid only (the wake shed more than about
+//    a chord behind the wing leaves it) or, with `swept_core`, the whole swept annulus.
+//  - false: the background is fixed and its fine core holds the whole swept annulus
+//    (`swept_core` required); the assembly is redone at every step.
+// Either way with `swept_core`, the steady phase (720-1080 deg), where the wing meets the wake
+// of its earlier revolutions, keeps that wake on the fine core.
 #include <atomic>
 #include <functional>
 #include <limits>
@@ -22,6 +23,8 @@
 #include "flexfly/core/scales.hpp"
 #include "flexfly/model/kinematics.hpp"
 #include "flexfly/model/planform.hpp"
+#include "flexfly/overset/background_grid.hpp"
+#include "flexfly/overset/block.hpp"
 #include "flexfly/overset/stencil.hpp"
 #include "flexfly/overset/wing_grid.hpp"
 #include "flexfly/quasisteady/simulate.hpp"
@@ -44,6 +47,10 @@ RevolvingGrid revolving_grid_level(const std::string& name);
 struct RevolvingCfdSettings {
   RevolvingGrid grid;
   bool rotating_background = true;
+  // The background's uniform core holds the region the wing grid sweeps (one turn at most)
+  // rather than the wing grid only: the wake of earlier positions stays on fine cells. Required
+  // by a fixed background; with a rotating one it costs cells, not assemblies.
+  bool swept_core = false;
   double dt = 0.05;              // physical time step, c_m / U_ref
   double dt_after = 0;           // > 0: the step from dt_after_angle on (reached by at most doubling)
   double dt_after_angle = M_PI;  // rad
@@ -89,6 +96,13 @@ struct RevolvingCfdResult {
   std::string assembly_summary;
   bool stopped = false;        // ended by `stop` before end_angle
 };
+
+// The background around `wing_grid` (metres, at revolution angle 0, turning about global Z
+// through `pivot`): its uniform core holds the wing grid, or with `s.swept_core` every position
+// of it in one turn (behind the wing for a rotating background, ahead for a fixed one). `c`:
+// c_m, `R`: wing length (m). Throws InputError for a fixed background without the swept core.
+overset::BackgroundSettings revolving_background(const overset::Block& wing_grid, const Vec3& pivot,
+                                                 const RevolvingCfdSettings& s, double c, double R);
 
 // Scales of the fluid solver for the case: length c_m, velocity U_ref = Omega R.
 Scales revolving_scales(const model::Planform& wing, const model::RevolvingParams& k, double rho, double nu);

@@ -8,15 +8,17 @@ namespace flexfly {
 
 class Progress {
 public:
-  Progress(std::string label, double total, bool enabled = true);
+  // `begin`: the units already done when the loop starts (a restarted run), left out of the
+  // rate that estimates the time left.
+  Progress(std::string label, double total, bool enabled = true, double begin = 0);
   ~Progress();
   // Report that `done` of `total` units are finished; `extra` is shown after the bar.
   void update(double done, const std::string& extra = "");
-  void finish();
+  void finish();  // logs "done in ..."; the destructor does not (a loop left by an exception)
 
 private:
   std::string label_;
-  double total_;
+  double total_, begin_;
   bool enabled_, tty_, finished_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
