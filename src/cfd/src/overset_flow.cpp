@@ -179,7 +179,10 @@ fluid::StepReport OversetFlow::step() { return solver_.step(); }
 
 void OversetFlow::read_checkpoint(const std::string& path) {
   solver_.read_checkpoint(path);
-  assemble();
+  // Without reassembly the connectivity of initialise() holds for the whole run (a rigid
+  // system), and it is the one the straight run used: computing it again at the checkpoint's
+  // position would give donor weights that differ in the last bits.
+  if (s_.reassemble) assemble();
   update_fortified();
   moved_ = false;
 }

@@ -20,7 +20,7 @@ int run_flexfly(const std::string& args) {
 }  // namespace
 
 // The default case is the CFD revolving wing: two steps with few sub-iterations, straight and
-// restarted after the first; the restarted run reproduces the straight run's forces.
+// restarted after the first; the restarted run reproduces the straight run's forces exactly.
 TEST(Run, CfdDefaultCaseRunsAndRestartsReproducibly) {
   const fs::path tmp = fs::temp_directory_path();
   const std::string quick = " --set cfd.subiterations=3 --set 'cfd.flow_vtk_angles=[0.05]' --set cfd.checkpoint_steps=0";
@@ -40,10 +40,10 @@ TEST(Run, CfdDefaultCaseRunsAndRestartsReproducibly) {
   const auto b = flexfly::io::read_csv((restarted / "forces.csv").string());
   ASSERT_EQ(a.rows.size(), 3u);  // t = 0 and two steps
   ASSERT_EQ(b.rows.size(), a.rows.size());
-  for (const char* col : {"Fz_N", "Q_Nm", "Cv", "Ch", "Cv_viscous", "Ch_viscous"}) {
-    const double x = a.values(col).back(), y = b.values(col).back();
-    EXPECT_NEAR(x, y, 1e-9 * std::abs(x)) << col;
-  }
+  // Bit for bit: the restart keeps the straight run's overset connectivity (computed at angle 0),
+  // and the forces are summed in a fixed order (the same thread count in both runs).
+  for (const char* col : {"Fz_N", "Q_Nm", "Cv", "Ch", "Cv_viscous", "Ch_viscous"})
+    EXPECT_EQ(a.values(col).back(), b.values(col).back()) << col;
   // The earlier run's row keeps its sub-iteration count and residual in the restarted file.
   EXPECT_EQ(b.values("subiterations")[1], a.values("subiterations")[1]);
   EXPECT_NEAR(b.values("residual")[1], a.values("residual")[1], 1e-9 * std::abs(a.values("residual")[1]));
@@ -93,7 +93,7 @@ TEST(Run, CfdStopsOnSignalWithACheckpointToContinueFrom) {
   // The same steps as a run that ends there by itself, and the checkpoint continues the run.
   ASSERT_EQ(run_flexfly("run --set cfd.end_angle=0.05" + quick + " --output " + straight.string()), 0);
   const auto b = flexfly::io::read_csv((straight / "forces.csv").string());
-  EXPECT_NEAR(a.values("Cv")[2], b.values("Cv")[2], 1e-9 * std::abs(b.values("Cv")[2]));
+  EXPECT_EQ(a.values("Cv")[2], b.values("Cv")[2]);
   ASSERT_EQ(run_flexfly("run --set cfd.end_angle=" + std::to_string(angle + 0.05) + quick + " --set cfd.restart=" +
                         (stopped / "checkpoint.chk").string() + " --output " + continued.string()),
             0);
@@ -133,14 +133,12 @@ TEST(Run, CfdTimeStepGrowsByDoublingAfterItsAngle) {
   nlohmann::json j;
   std::ifstream(dir / "summary.json") >> j;
   EXPECT_EQ(j["dt_after"], 0.2);
-  // The same step lengths after the restart; the first step's forces as in the straight run (to
-  // 1e-9 as in the test above: with 3 sub-iterations the restart is not bit for bit, differences
-  // of 1e-11 at its first step grow to 1e-9 at the second).
+  // The same step times after the restart, and the forces of the straight run bit for bit.
   const auto r = flexfly::io::read_csv((restarted / "forces.csv").string());
   ASSERT_EQ(r.rows.size(), t.size());
-  for (std::size_t n = 0; n < t.size(); ++n) EXPECT_NEAR(r.values("t_s")[n], t[n], 1e-12) << n;
-  const double cv = flexfly::io::read_csv((dir / "forces.csv").string()).values("Cv")[5];
-  EXPECT_NEAR(r.values("Cv")[5], cv, 1e-9 * std::abs(cv));
+  for (std::size_t n = 0; n < t.size(); ++n) EXPECT_EQ(r.values("t_s")[n], t[n]) << n;
+  const auto straight = flexfly::io::read_csv((dir / "forces.csv").string()).values("Cv");
+  for (std::size_t n = 0; n < t.size(); ++n) EXPECT_EQ(r.values("Cv")[n], straight[n]) << n;
 }
 
 TEST(Run, CfdRejectsFlappingKinematics) {

@@ -55,7 +55,8 @@ public:
   // Assembles the grids at t = 0 and sets the state (q0 everywhere, then q_f on fringe cells).
   void initialise(const std::function<fluid::State(const Vec3& x)>& q0);
   fluid::StepReport step();
-  // Restart: the solver's checkpoint, then the assembly for the grids' positions there.
+  // Restart: the solver's checkpoint, then (with reassembly) the assembly for the grids'
+  // positions there; without it, the connectivity of initialise() stays, as in the straight run.
   void read_checkpoint(const std::string& path);
   fluid::StepReport solve_steady(int max_iterations);
 
