@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "flexfly/core/error.hpp"
 #include "kernels.hpp"
@@ -207,15 +208,33 @@ void sgs_sweep(CoarseLevel& l) {
         for (int i = ni - 1; i >= 0; --i) gs_cell(l, i, j, k);
     return;
   }
-  auto plane = [&](int m) {
-#pragma omp for schedule(static)
-    for (int k = std::max(0, m - (ni - 1) - (nj - 1)); k <= std::min(nk - 1, m); ++k)
-      for (int j = std::max(0, m - k - (ni - 1)); j <= std::min(nj - 1, m - k); ++j) gs_cell(l, m - j - k, j, k);
+  // The rows k of a hyperplane hold different numbers of cells (a triangle near the corners),
+  // so each thread takes an equal share of the plane's cells, not of its rows: with rows split
+  // evenly the busier thread had 16-30 % more cells than the mean.
+  auto plane = [&](int m, int thread, int threads) {
+    const int k0 = std::max(0, m - (ni - 1) - (nj - 1)), k1 = std::min(nk - 1, m);
+    auto j_lo = [&](int k) { return std::max(0, m - k - (ni - 1)); };
+    auto j_hi = [&](int k) { return std::min(nj - 1, m - k); };
+    long total = 0;
+    for (int k = k0; k <= k1; ++k) total += j_hi(k) - j_lo(k) + 1;
+    const long lo = total * thread / threads, hi = total * (thread + 1) / threads;
+    long before = 0;  // cells of the plane in rows below k
+    for (int k = k0; k <= k1 && before < hi; ++k) {
+      const int a = j_lo(k), n = j_hi(k) - a + 1;
+      const long from = std::max(lo - before, 0L), to = std::min(hi - before, long(n));
+      for (long q = from; q < to; ++q) {
+        const int j = a + int(q);
+        gs_cell(l, m - j - k, j, k);
+      }
+      before += n;
+    }
+#pragma omp barrier
   };
 #pragma omp parallel
   {
-    for (int m = 0; m < planes; ++m) plane(m);
-    for (int m = planes - 1; m >= 0; --m) plane(m);
+    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
+    for (int m = 0; m < planes; ++m) plane(m, thread, threads);
+    for (int m = planes - 1; m >= 0; --m) plane(m, thread, threads);
   }
 }
 

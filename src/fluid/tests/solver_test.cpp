@@ -375,7 +375,7 @@ TEST(FluidSolver, TwoThreadsBitIdentical) {
 
 // The coarse-grid correction's first level sweeps its hyperplanes on all threads once it has
 // 16384 cells or more and 256 per hyperplane on average (here 28^3 from a 56^3 block, 82
-// hyperplanes): the same bits on one and two threads.
+// hyperplanes): the same bits on one, two and three threads.
 TEST(FluidSolver, CoarseCorrectionTwoThreadsBitIdentical) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
@@ -398,10 +398,12 @@ TEST(FluidSolver, CoarseCorrectionTwoThreadsBitIdentical) {
     return solver.block(0).p;
   };
   ASSERT_GE(std::size_t(28 * 28 * 28), std::max(kParallelMinCells, std::size_t(256 * 82)));
-  const auto a = run(1), b = run(2);
+  // Three threads too: each takes a third of a hyperplane's cells, splitting rows unevenly.
+  const auto a = run(1), b = run(2), c = run(3);
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
   std::size_t differ = 0;
-  for (std::size_t m = 0; m < a.size(); ++m) differ += a[m] != b[m];
+  for (std::size_t m = 0; m < a.size(); ++m) differ += (a[m] != b[m]) + (a[m] != c[m]);
   EXPECT_EQ(differ, 0u);
 }
 
