@@ -96,8 +96,12 @@ overset::BackgroundSettings revolving_background(const overset::Block& wing_grid
       covered.push_back(std::move(p));
     }
   }
-  return overset::background_around(covered, s.grid.background_margin * c, s.grid.background_spacing * c,
-                                    s.grid.background_ratio, s.grid.far_field * R);
+  overset::BackgroundSettings bg = overset::background_around(
+      covered, s.grid.background_margin * c, s.grid.background_spacing * c, s.grid.background_ratio,
+      s.grid.far_field * R);
+  // The wake descends below the disc: a deeper core keeps more of it on uniform cells.
+  bg.core_lo.z() -= s.grid.core_depth * R;
+  return bg;
 }
 
 RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::RevolvingParams& kin, double rho,

@@ -60,6 +60,11 @@ TEST(RevolvingCfd, SweptCoreHoldsTheWingsEarlierOrLaterPositions) {
   EXPECT_GT(ahead.core_hi.y(), R);
   EXPECT_NEAR(ahead.core_lo.y(), own.core_lo.y(), 1e-12);
   EXPECT_NEAR(behind.core_hi.z() - behind.core_lo.z(), own.core_hi.z() - own.core_lo.z(), 1e-12);
+  s.grid.core_depth = 0.5;  // half a wing length further down, the rest unchanged
+  const auto deeper = cfd::revolving_background(wb, pivot, s, c, R);
+  EXPECT_NEAR(deeper.core_lo.z(), ahead.core_lo.z() - 0.5 * R, 1e-12);
+  EXPECT_NEAR(deeper.core_hi.z(), ahead.core_hi.z(), 1e-12);
+  EXPECT_NEAR(deeper.core_lo.y(), ahead.core_lo.y(), 1e-12);
   s.swept_core = false;
   EXPECT_THROW(cfd::revolving_background(wb, pivot, s, c, R), InputError);
 }

@@ -23,6 +23,10 @@ void add_cfd_keys(io::Schema& s) {
            "stays on the fine core; more cells, and with a rotating background still one overset "
            "assembly), auto (wing for a rotating background, swept for a fixed one, which needs it).")
       .one_of({"auto", "wing", "swept"});
+  s.real("cfd.core_depth", 0.0, "R",
+         "The background's uniform core reaches this much further down than the grid it holds: "
+         "the wake of the steady phase descends below the swept disc.")
+      .at_least(0);
   s.real("cfd.dt", 0.05, "c_m/U_ref", "Physical time step (dual time stepping, BDF2).").positive();
   s.real("cfd.dt_after", 0.0, "c_m/U_ref",
          "> 0: the time step from revolution angle cfd.dt_after_angle on, reached by steps that at "

@@ -38,6 +38,7 @@ struct RevolvingGrid {
   double background_ratio = 1.3;     // growth of the spacing outside the core
   double background_margin = 0.3;    // core margin around the wing grid (or its swept region)
   double far_field = 10;             // far-field faces at least this many R beyond the core
+  double core_depth = 0;             // the core reaches this many R further down (the wake's way)
 };
 
 // "coarse" (the default `flexfly run`), "medium", "fine": the grid-convergence sequence;
