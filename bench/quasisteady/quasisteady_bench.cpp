@@ -53,7 +53,7 @@ static void BM_RevolvingRun(benchmark::State& s) {
   const quasisteady::BladeElementModel be(hawkmoth(), {});
   model::RevolvingParams rp;
   const auto k = model::make_kinematics(rp);
-  const auto times = quasisteady::time_grid(0, k->end_time(), 20000);
+  const auto times = time_grid(0, k->end_time(), 20000);
   for (auto _ : s) benchmark::DoNotOptimize(quasisteady::simulate(*k, be, times, {rp.omega}));
 }
 BENCHMARK(BM_RevolvingRun)->Unit(benchmark::kMillisecond);

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Laminar flat-plate estimate of the skin-friction share of C_h for the revolving wing
-(docs/cfd.md, "Where C_h goes at AoA 10").
+(docs/studies/friction-aoa10.md).
 
 Usage: friction_estimate.py [RE]   (default RE = 6432.7, the case's Omega R c_m / nu)
 

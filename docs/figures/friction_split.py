@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Where the skin friction of the revolving wing sits (docs/cfd.md, "Where C_h goes at AoA 10").
+"""Where the skin friction of the revolving wing sits (docs/studies/friction-aoa10.md).
 
 Usage: friction_split.py SURFACE.vts [CH_VISCOUS]
 

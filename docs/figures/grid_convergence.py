@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Grid convergence of the rigid revolving wing (docs/cfd.md, issue 7 acceptance).
+"""Grid convergence of the rigid revolving wing (docs/studies/grid-convergence.md).
 
 Usage: grid_convergence.py OUT.png COARSE_DIR MEDIUM_DIR FINE_DIR
 

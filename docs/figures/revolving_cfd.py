@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""C_v and C_h against revolution angle from CFD runs of the revolving wing (docs/cfd.md).
+"""C_v and C_h against revolution angle from CFD runs of the revolving wing (docs/studies/revolving-coarse.md).
 
 Usage: revolving_cfd.py OUT.png DIR_AOA10 [DIR_AOA20 ...]: each DIR holds a forces.csv and a
 summary.json written by `flexfly run` with aero = "cfd"; the thesis's Table 2.1 (rigid,

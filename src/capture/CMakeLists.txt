@@ -10,6 +10,11 @@ add_library(flexfly_capture
   src/pipeline.cpp
   src/morphing_wing.cpp
   src/verify.cpp
+  src/verify_run.cpp
+  src/verify_accuracy.cpp
+  src/verify_gaps.cpp
+  src/verify_files.cpp
+  src/verify_bad_input.cpp
   src/capture_cli.cpp)
 target_include_directories(flexfly_capture PUBLIC include)
 target_link_libraries(flexfly_capture PUBLIC flexfly_core flexfly_io PRIVATE CLI11::CLI11

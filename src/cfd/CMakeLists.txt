@@ -3,13 +3,14 @@
 add_library(flexfly_cfd
   src/overset_flow.cpp
   src/revolving_wing.cpp
+  src/revolving_output.cpp
   src/wing_sections.cpp
   src/verify.cpp
   src/verify_freestream.cpp
   src/verify_taylor_green.cpp
   src/verify_cylinder.cpp)
 target_include_directories(flexfly_cfd PUBLIC include)
-target_link_libraries(flexfly_cfd PUBLIC flexfly_fluid flexfly_overset flexfly_model flexfly_quasisteady flexfly_io
+target_link_libraries(flexfly_cfd PUBLIC flexfly_fluid flexfly_overset flexfly_model flexfly_io
   PRIVATE flexfly_options)
 
 flexfly_add_test(NAME cfd_tests SOURCES tests/overset_flow_test.cpp tests/wing_sections_test.cpp

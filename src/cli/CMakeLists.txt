@@ -13,6 +13,7 @@ add_library(flexfly_cli_lib
   src/quasisteady_run.cpp
   src/run_command.cpp
   src/stop_on_signal.cpp
+  src/thesis_tables.cpp
   src/verify_command.cpp
   src/verify_suites.cpp)
 target_include_directories(flexfly_cli_lib PUBLIC src)
@@ -41,7 +42,7 @@ endif()
 set_target_properties(flexfly PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 flexfly_add_test(NAME cli_tests SOURCES tests/case_files_test.cpp tests/run_test.cpp
-  tests/morphing_test.cpp tests/freeflight_run_test.cpp
+  tests/morphing_test.cpp tests/freeflight_run_test.cpp tests/thesis_tables_test.cpp
   LIBS flexfly_cli_lib LABELS unit)
 target_compile_definitions(cli_tests PRIVATE FLEXFLY_EXE="$<TARGET_FILE:flexfly>")
 add_dependencies(cli_tests flexfly)

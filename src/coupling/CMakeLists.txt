@@ -1,7 +1,9 @@
 # coupling/: the time loops that combine solvers. Here: free flight of the beam body with
-# quasi-steady wings and the PD controller (issue 5, check 6).
+# quasi-steady wings and the PD controller.
 add_library(flexfly_coupling
   src/free_flight.cpp
+  src/free_flight_output.cpp
+  src/free_trim.cpp
   src/pitch_stability.cpp
   src/verify.cpp
   src/wingbeat.cpp)

@@ -21,6 +21,7 @@ add_library(flexfly_fluid
   src/verify_time_order.cpp
   src/verify_farfield.cpp
   src/verify_flat_plate.cpp
+  src/cylinder_case.cpp
   src/verify_cylinder.cpp
   src/verify_cylinder100.cpp)
 target_include_directories(flexfly_fluid PUBLIC include PRIVATE src)
@@ -35,10 +36,5 @@ flexfly_add_test(NAME fluid_tests SOURCES tests/kernels_test.cpp tests/solver_te
 flexfly_add_test(NAME fluid_verify_tests SOURCES tests/verify_test.cpp
   LIBS flexfly_fluid LABELS verify)
 
-# Benchmark (bench/fluid): a plain executable printing its figures.
-if(FLEXFLY_BENCHMARKS)
-  add_executable(flexfly_fluid_bench ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/fluid/fluid_bench.cpp)
-  target_link_libraries(flexfly_fluid_bench PRIVATE flexfly_fluid flexfly_options)
-endif()
 flexfly_add_test(NAME fluid_slow_tests SOURCES tests/slow_test.cpp
   LIBS flexfly_fluid LABELS slow)  # "verify;slow" loses "slow" in flexfly_add_test (gtest PROPERTIES)

@@ -1,4 +1,4 @@
-# model/: wing planforms and meshes, body segments, wing kinematics (DESIGN.md 2-3).
+# model/: wing planforms and meshes, body segments, wing kinematics (design notes 2-3).
 add_library(flexfly_model
   src/polygon_moments.cpp
   src/planform.cpp

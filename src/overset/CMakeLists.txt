@@ -27,8 +27,3 @@ flexfly_add_test(NAME overset_verify_tests SOURCES tests/verify_test.cpp
   LIBS flexfly_overset LABELS verify)
 
 # Benchmark (timings are printed, never tested).
-if(TARGET benchmark::benchmark)
-  add_executable(overset_bench bench/overset_bench.cpp)
-  target_link_libraries(overset_bench PRIVATE flexfly_overset benchmark::benchmark
-    flexfly_options)
-endif()

@@ -43,8 +43,3 @@ flexfly_add_test(NAME shell_verify_tests SOURCES tests/verify_test.cpp
   LIBS flexfly_shell LABELS verify)
 
 # Benchmark: one Newton iteration on a wing mesh from model/ (about 500, 2,000, 8,000 nodes).
-if(TARGET benchmark::benchmark AND TARGET flexfly_model)
-  add_executable(shell_bench bench/shell_bench.cpp)
-  target_link_libraries(shell_bench PRIVATE flexfly_shell flexfly_model flexfly_options
-    benchmark::benchmark)
-endif()

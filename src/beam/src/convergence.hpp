@@ -1,8 +1,13 @@
 #pragma once
 // Newton convergence test shared by the static and dynamic solvers (internal header).
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <cmath>
+#include <string>
 #include <vector>
+
+#include "flexfly/core/newton.hpp"
 
 namespace flexfly::beam::detail {
 
@@ -64,6 +69,25 @@ inline Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
 inline const char* dof_name(int k) {
   static const char* names[6] = {"x", "y", "z", "rot x", "rot y", "rot z"};
   return names[k % 6];
+}
+
+// Verdict of a residual test: converged, or at its round-off floor; `previous` keeps the last
+// residual of the iterations that go on.
+inline newton::Verdict verdict(const Convergence& c, double& previous) {
+  if (c.converged || stagnated(c.residual, previous)) return newton::Verdict::converged;
+  previous = c.residual;
+  return newton::Verdict::iterate;
+}
+
+// Verdict after a correction du: below `floor` (increment_size) the iterate is final.
+inline newton::Verdict increment_verdict(const Eigen::VectorXd& du, double L, double floor) {
+  return increment_size(du, L) < floor ? newton::Verdict::converged : newton::Verdict::iterate;
+}
+
+// Where the residual is largest, for the messages of a Newton loop that did not converge.
+inline std::string worst_residual(const Convergence& c) {
+  return fmt::format("largest residual {:.3g} (relative) at node {} ({})", c.residual,
+                     c.worst_dof / 6, dof_name(c.worst_dof));
 }
 
 }  // namespace flexfly::beam::detail

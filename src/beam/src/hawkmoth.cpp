@@ -3,9 +3,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
 
 #include "flexfly/beam/measures.hpp"
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::beam {
 
@@ -27,9 +31,8 @@ Mat3 slice_inertia(double m, double r, double l, const Vec3& a) {
   return 0.5 * m * r * r * a * a.transpose() + m * (r * r / 4 + l * l / 3) * P;
 }
 
-}  // namespace
-
-HawkmothBody build_hawkmoth_body(const HawkmothBodyParams& p) {
+// Every input is checked before anything is built.
+void validate_params(const HawkmothBodyParams& p) {
   require_positive(p.head_mass, "head_mass");
   require_positive(p.thorax_mass, "thorax_mass");
   require_positive(p.abdomen_mass, "abdomen_mass");
@@ -51,33 +54,47 @@ HawkmothBody build_hawkmoth_body(const HawkmothBodyParams& p) {
     throw InputError(fmt::format("hawkmoth body: element counts must be head >= 1, thorax >= 2, "
                                  "abdomen >= 1, found {}, {}, {}", p.head_elements,
                                  p.thorax_elements, p.abdomen_elements));
-  if (!(std::abs(p.abdominal_flexion) < M_PI / 2))
+  if (!(std::abs(p.abdominal_flexion) < std::numbers::pi / 2))
     throw InputError(fmt::format("hawkmoth body: abdominal_flexion must be within +-90 deg, found "
-                                 "{} deg", p.abdominal_flexion * 180 / M_PI));
+                                 "{} deg", p.abdominal_flexion / kDeg));
   if (!(p.wing_base_back >= 0 && p.wing_base_back <= p.thorax_length))
     throw InputError(fmt::format("hawkmoth body: wing_base_back must lie on the thorax [0, {}] m, "
                                  "found {}", p.thorax_length, p.wing_base_back));
+}
 
-  HawkmothBody body;
-  body.params = p;
-  Model& m = body.model;
-  const auto G = [&](double E) { return E / (2 * (1 + p.poisson)); };
+double shear_modulus(const HawkmothBodyParams& p, double E) { return E / (2 * (1 + p.poisson)); }
 
-  // Axis nodes in the body frame, from the head's front (x_b = 0) backwards.
-  struct Part {
-    double length, mass, radius;
-    int elements;
-    const char* name;
-  };
-  const int nj = 3;
+// A part of the body axis: a solid cylinder divided into equal elements.
+struct Part {
+  double length, mass, radius;
+  int elements;
+  const char* name;
+};
+constexpr int kJointElements = 3;
+
+std::array<Part, 4> body_parts(const HawkmothBodyParams& p) {
   const double abdomen_total = p.joint_length + p.abdomen_length;
-  const Part parts[4] = {
-      {p.head_length, p.head_mass, p.head_radius, p.head_elements, "head"},
-      {p.thorax_length, p.thorax_mass, p.thorax_radius, p.thorax_elements, "thorax"},
-      {p.joint_length, p.abdomen_mass * p.joint_length / abdomen_total, p.joint_radius, nj, "joint"},
-      {p.abdomen_length, p.abdomen_mass * p.abdomen_length / abdomen_total, p.abdomen_radius,
-       p.abdomen_elements, "abdomen"}};
+  return {{{p.head_length, p.head_mass, p.head_radius, p.head_elements, "head"},
+           {p.thorax_length, p.thorax_mass, p.thorax_radius, p.thorax_elements, "thorax"},
+           {p.joint_length, p.abdomen_mass * p.joint_length / abdomen_total, p.joint_radius,
+            kJointElements, "joint"},
+           {p.abdomen_length, p.abdomen_mass * p.abdomen_length / abdomen_total, p.abdomen_radius,
+            p.abdomen_elements, "abdomen"}}};
+}
+
+// The body while it is built: nodes in the body frame with their lumped masses and inertias.
+struct Lumped {
   std::vector<Vec3> x{Vec3::Zero()};
+  std::vector<double> mass;
+  std::vector<Mat3> inertia;
+};
+
+// Axis nodes in the body frame, from the head's front (x_b = 0) backwards, then the static
+// abdominal flexion: everything behind the middle of the middle joint element turns about y_b
+// (positive lifts the tip dorsally). Returns the part of each axis element.
+std::vector<int> place_axis(const HawkmothBodyParams& p, const std::array<Part, 4>& parts,
+                            HawkmothBody& body, Lumped& b) {
+  std::vector<Vec3>& x = b.x;
   std::vector<int> part_of_element;
   double s = 0;
   for (int k = 0; k < 4; ++k) {
@@ -90,29 +107,32 @@ HawkmothBody build_hawkmoth_body(const HawkmothBodyParams& p) {
   body.head_front = 0;
   body.thorax_front = p.head_elements;
   body.thorax_rear = p.head_elements + p.thorax_elements;
-  body.abdomen_front = body.thorax_rear + nj;
+  body.abdomen_front = body.thorax_rear + kJointElements;
   body.abdomen_tip = static_cast<int>(x.size()) - 1;
 
-  // Static abdominal flexion: everything behind the middle of the middle joint element turns
-  // about y_b (positive lifts the tip dorsally).
   const int j1 = body.thorax_rear + 1, j2 = body.thorax_rear + 2;
   const Vec3 pivot = 0.5 * (x[j1] + x[j2]);
   const Mat3 flex = rot_y(p.abdominal_flexion);
   for (std::size_t k = j2; k < x.size(); ++k) x[k] = pivot + flex * (x[k] - pivot);
+  return part_of_element;
+}
 
-  // Elements and lumped masses: each element carries its part's line density; half its mass
-  // (and the rotary inertia of that half as a solid cylinder slice) goes to each end.
+// Elements and lumped masses: each element carries its part's line density; half its mass (and
+// the rotary inertia of that half as a solid cylinder slice) goes to each end.
+void add_axis_elements(const HawkmothBodyParams& p, const std::array<Part, 4>& parts,
+                       const std::vector<int>& part_of_element, HawkmothBody& body, Lumped& b) {
+  const std::vector<Vec3>& x = b.x;
   const int n_axis = static_cast<int>(x.size());
-  std::vector<double> mass(n_axis + 2, 0.0);
-  std::vector<Mat3> inertia(n_axis + 2, Mat3::Zero());
+  b.mass.assign(n_axis + 2, 0.0);
+  b.inertia.assign(n_axis + 2, Mat3::Zero());
   for (int e = 0; e + 1 < n_axis; ++e) {
     const Part& part = parts[part_of_element[e]];
     const Vec3 d = x[e + 1] - x[e];
     const double l = d.norm();
     const double half = 0.5 * part.mass / part.elements;
     for (int node : {e, e + 1}) {
-      mass[node] += half;
-      inertia[node] += slice_inertia(half, part.radius, l / 2, d / l);
+      b.mass[node] += half;
+      b.inertia[node] += slice_inertia(half, part.radius, l / 2, d / l);
     }
     Element el;
     el.i = e;
@@ -120,18 +140,21 @@ HawkmothBody build_hawkmoth_body(const HawkmothBodyParams& p) {
     double E = p.E_j2;
     std::string name = part.name;
     const int joint_index = e - body.thorax_rear;
-    if (joint_index >= 0 && joint_index < nj) {
+    if (joint_index >= 0 && joint_index < kJointElements) {
       E = joint_index == 1 ? p.E_j0 : 2 * p.E_j0;
       name = joint_index == 1 ? "joint E_j0" : "joint E_j1";
       body.joint_elements[joint_index] = e;
     }
-    el.section = circular_section(E, G(E), part.radius);
+    el.section = circular_section(E, shear_modulus(p, E), part.radius);
     el.x_axis = Vec3::UnitY();
     el.name = name;
-    m.elements.push_back(el);
+    body.model.elements.push_back(el);
   }
+}
 
-  // Wing-base nodes, tied to the nearest thorax node by stiff elements.
+// Wing-base nodes, tied to the nearest thorax node by stiff elements.
+void add_wing_bases(const HawkmothBodyParams& p, HawkmothBody& body, Lumped& b) {
+  std::vector<Vec3>& x = b.x;
   const double xw = x[body.thorax_front].x() - p.wing_base_back;
   int anchor = body.thorax_front;
   for (int k = body.thorax_front; k <= body.thorax_rear; ++k)
@@ -142,37 +165,55 @@ HawkmothBody build_hawkmoth_body(const HawkmothBodyParams& p) {
     const int node = static_cast<int>(x.size()) - 1;
     body.wing_base[side] = node;
     body.wing_anchor[side] = anchor;
-    mass[node] = p.wing_mass;
+    b.mass[node] = p.wing_mass;
     // A small regularising rotary inertia (a 1 mm sphere of the wing's mass): the wing's own
     // inertia enters through its inertial reaction (wing_loads.hpp).
-    inertia[node] = 0.4 * p.wing_mass * 1e-6 * Mat3::Identity();
+    b.inertia[node] = 0.4 * p.wing_mass * 1e-6 * Mat3::Identity();
     Element el;
     el.i = anchor;
     el.j = node;
-    el.section = circular_section(p.E_j2, G(p.E_j2), p.wing_link_radius);
+    el.section = circular_section(p.E_j2, shear_modulus(p, p.E_j2), p.wing_link_radius);
     el.x_axis = Vec3::UnitX();
     el.name = side == 0 ? "left wing-base link" : "right wing-base link";
-    m.elements.push_back(el);
+    body.model.elements.push_back(el);
   }
+}
 
-  // Pitch the body up by the thoracic angle and put its centre of mass where asked.
+// Pitches the body up by the thoracic angle and puts its centre of mass where asked.
+void place_body(const HawkmothBodyParams& p, const Lumped& b, HawkmothBody& body) {
+  const std::vector<Vec3>& x = b.x;
+  Model& m = body.model;
   body.body_rotation = rot_y(-p.thoracic_angle);
   double total = 0;
   Vec3 com = Vec3::Zero();
   for (std::size_t k = 0; k < x.size(); ++k) {
-    total += mass[k];
-    com += mass[k] * (body.body_rotation * x[k]);
+    total += b.mass[k];
+    com += b.mass[k] * (body.body_rotation * x[k]);
   }
   com /= total;
   for (std::size_t k = 0; k < x.size(); ++k) {
     Node node;
     node.position = body.body_rotation * x[k] - com + p.com_position;
-    node.mass = mass[k];
-    node.inertia = body.body_rotation * inertia[k] * body.body_rotation.transpose();
+    node.mass = b.mass[k];
+    node.inertia = body.body_rotation * b.inertia[k] * body.body_rotation.transpose();
     m.nodes.push_back(node);
   }
   for (Element& el : m.elements) el.x_axis = body.body_rotation * el.x_axis;
-  validate(m, true);
+}
+
+}  // namespace
+
+HawkmothBody build_hawkmoth_body(const HawkmothBodyParams& p) {
+  validate_params(p);
+  HawkmothBody body;
+  body.params = p;
+  const std::array<Part, 4> parts = body_parts(p);
+  Lumped b;
+  const std::vector<int> part_of_element = place_axis(p, parts, body, b);
+  add_axis_elements(p, parts, part_of_element, body, b);
+  add_wing_bases(p, body, b);
+  place_body(p, b, body);
+  validate(body.model, true);
   return body;
 }
 

@@ -60,12 +60,6 @@ double kinetic_energy(const Model& m, const State& s) {
   return T;
 }
 
-double gravity_potential(const Model& m, const State& s, const Vec3& g) {
-  double V = 0;
-  for (std::size_t k = 0; k < m.nodes.size(); ++k) V -= m.nodes[k].mass * g.dot(s.nodes[k].x);
-  return V;
-}
-
 Vec3 RigidMotion::point_velocity(const Vec3& x) const {
   return com_velocity + omega.cross(x - com);
 }

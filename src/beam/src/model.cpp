@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "flexfly/core/error.hpp"
 
@@ -12,8 +13,8 @@ Section circular_section(double E, double G, double r) {
   Section s;
   s.E = E;
   s.G = G;
-  s.A = M_PI * r * r;
-  s.Ix = s.Iy = M_PI * std::pow(r, 4) / 4;
+  s.A = std::numbers::pi * r * r;
+  s.Ix = s.Iy = std::numbers::pi * std::pow(r, 4) / 4;
   s.J = 2 * s.Ix;
   return s;
 }

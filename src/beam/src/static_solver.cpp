@@ -25,38 +25,36 @@ StaticReport solve_static(const Structure& s, State& state, const Loads& loads,
   for (int step = 1; step <= o.load_steps; ++step) {
     const double lambda = static_cast<double>(step) / o.load_steps;
     detail::Convergence c;
-    bool done = false;
     double previous = HUGE_VAL;
-    for (int it = 1; it <= o.max_iterations; ++it) {
-      Triplets K;
-      const Eigen::VectorXd fint = s.internal_forces_and_tangent(x, R, o.tangent, 1.0, K);
-      const Eigen::VectorXd r = fint - lambda * fext;
-      const Eigen::VectorXd scale = fint.cwiseAbs().cwiseMax(lambda * fext.cwiseAbs());
-      c = detail::test(r, scale, s.fixed(), L, o.tolerance);
-      ++rep.iterations;
-      if (c.converged || detail::stagnated(c.residual, previous)) {
-        done = true;
-        break;
-      }
-      previous = c.residual;
-      const Eigen::VectorXd du =
-          s.solve(K, -r, fmt::format("beam static solve, load step {}", step));
-      for (int n = 0; n < s.nodes(); ++n) {
-        x[n] += du.segment<3>(6 * n);
-        R[n] = exp_so3(du.segment<3>(6 * n + 3)) * R[n];
-      }
-      if (detail::increment_size(du, L) < 1e-14) {
-        done = true;
-        break;
-      }
-    }
+    Triplets K;
+    Eigen::VectorXd r, scale;
+    const newton::Result result = newton::iterate(
+        {1, o.max_iterations, true},
+        [&](int) {
+          K.clear();
+          const Eigen::VectorXd fint = s.internal_forces_and_tangent(x, R, o.tangent, 1.0, K);
+          r = fint - lambda * fext;
+          scale = fint.cwiseAbs().cwiseMax(lambda * fext.cwiseAbs());
+        },
+        [&](int) {
+          c = detail::test(r, scale, s.fixed(), L, o.tolerance);
+          return detail::verdict(c, previous);
+        },
+        [&](int) { return s.solve(K, -r, fmt::format("beam static solve, load step {}", step)); },
+        [&](int, const Eigen::VectorXd& du) {
+          for (int n = 0; n < s.nodes(); ++n) {
+            x[n] += du.segment<3>(6 * n);
+            R[n] = exp_so3(du.segment<3>(6 * n + 3)) * R[n];
+          }
+          return detail::increment_verdict(du, L, 1e-14);
+        });
+    rep.iterations += result.iterations;
     rep.residual = c.residual;
-    if (!done)
+    if (!result.converged)
       throw SolverError(fmt::format(
           "beam static solve: Newton did not converge in load step {} of {} after {} iterations; "
-          "largest residual {:.3g} (relative) at node {} ({}); use more load steps",
-          step, o.load_steps, o.max_iterations, c.residual, c.worst_dof / 6,
-          detail::dof_name(c.worst_dof)));
+          "{}; use more load steps", step, o.load_steps, o.max_iterations,
+          detail::worst_residual(c)));
   }
   for (int n = 0; n < s.nodes(); ++n) {
     state.nodes[n].x = x[n];

@@ -1,8 +1,9 @@
-// Check 4: a free beam thrown with spin keeps its momenta and energy; under gravity its centre
+// A free beam thrown with spin keeps its momenta and energy; under gravity its centre
 // of mass falls at g.
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "flexfly/beam/dynamics.hpp"
 #include "flexfly/beam/measures.hpp"
@@ -34,7 +35,7 @@ Drift run(const Model& m, Scheme scheme, int steps, double h) {
   // Plus a bending velocity, so that the throw also carries a vibration of a few per cent of the
   // energy.
   const int n = static_cast<int>(s.nodes.size()) - 1;
-  for (int k = 0; k <= n; ++k) s.nodes[k].v.z() += std::cos(2 * M_PI * k / n);
+  for (int k = 0; k <= n; ++k) s.nodes[k].v.z() += std::cos(2 * std::numbers::pi * k / n);
   const Loads none = Loads::none(m.nodes.size());
   dyn.initialize(s, none);
   const Vec3 p0 = linear_momentum(m, s), L0 = angular_momentum(m, s);

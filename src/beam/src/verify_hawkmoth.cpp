@@ -1,4 +1,4 @@
-// Check 5: the rigid hawkmoth body (E_j0 = E_j2 = 1e5 MPa) under a pure moment turns as a rigid
+// The rigid hawkmoth body (E_j0 = E_j2 = 1e5 MPa) under a pure moment turns as a rigid
 // body with the inertia tensor the builder reports.
 #include <fmt/format.h>
 

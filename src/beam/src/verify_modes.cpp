@@ -1,4 +1,4 @@
-// Check 3: natural frequencies of a cantilever.
+// Natural frequencies of a cantilever.
 #include <fmt/format.h>
 
 #include <cmath>

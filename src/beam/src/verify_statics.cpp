@@ -1,7 +1,8 @@
-// Checks 1 and 2: large-rotation statics of a cantilever.
+// Large-rotation statics of a cantilever.
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "flexfly/beam/static_solver.hpp"
 #include "flexfly/beam/verify.hpp"
@@ -22,7 +23,7 @@ std::vector<CheckResult> verify_circle(bool full) {
   State state = initial_state(st.model());
   Loads loads = Loads::none(m.nodes.size());
   const double EI = s.E * s.Iy;
-  loads.moment[n] = Vec3(0, -2 * M_PI * EI / L, 0);
+  loads.moment[n] = Vec3(0, -2 * std::numbers::pi * EI / L, 0);
   StaticOptions o;
   o.load_steps = full ? 40 : 20;
   const StaticReport rep = solve_static(st, state, loads, o);
@@ -50,7 +51,7 @@ std::vector<CheckResult> verify_bend45(bool full) {
   s.J = 1.0 / 6;  // GJ = 8.333e5 as in the reference data set
   Model m;
   for (int k = 0; k <= n; ++k) {
-    const double phi = M_PI / 4 * k / n;
+    const double phi = std::numbers::pi / 4 * k / n;
     Node node;
     node.position = Vec3(Rb * std::sin(phi), Rb * (1 - std::cos(phi)), 0);
     m.nodes.push_back(node);

@@ -36,12 +36,12 @@ TEST(Hawkmoth, JointElementsCarryEj0AndTwiceEj0) {
 TEST(Hawkmoth, OutputsMatchThePose) {
   for (double flex : {-15.0, 0.0, 15.0}) {
     HawkmothBodyParams p;
-    p.abdominal_flexion = flex * M_PI / 180;
+    p.abdominal_flexion = flex * kDeg;
     p.com_position = Vec3(0.01, -0.02, 0.3);
     const HawkmothBody b = build_hawkmoth_body(p);
     const State s = initial_state(b.model);
-    EXPECT_NEAR(thoracic_angle(b, s), 40 * M_PI / 180, 1e-12);
-    EXPECT_NEAR(abdominal_angle(b, s), flex * M_PI / 180, 1e-12);
+    EXPECT_NEAR(thoracic_angle(b, s), 40 * kDeg, 1e-12);
+    EXPECT_NEAR(abdominal_angle(b, s), flex * kDeg, 1e-12);
     EXPECT_LT((body_com(b, s) - p.com_position).norm(), 1e-15);
     // Wing bases mirror each other about the body's sagittal plane.
     const Mat3 F = body_frame(b, s);

@@ -1,8 +1,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
+#include <functional>
 #include <numbers>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "flexfly/capture/cli.hpp"
 #include "flexfly/capture/fit.hpp"
@@ -77,87 +81,154 @@ FitResult run_fit(FitArgs& a) {
   return fit_recording(tr, layout, a.o, a.xyzpts);
 }
 
-}  // namespace
-
-int capture_main(int argc, char** argv) {
-  CLI::App app{"flexfly capture: from DLTdv marker tracks to wing kinematics, deformation and a "
-               "morphing wing (thesis 3.2)",
-               argc > 0 ? argv[0] : "flexfly capture"};
-  app.require_subcommand(1);
-
-  // calibrate
-  CalibrateFiles cal;
-  CalibrationOptions copt;
-  int cal_row = 1;
+struct CalibrateArgs {
+  CalibrateFiles files;
+  CalibrationOptions options;
+  int row = 1;
   bool no_normalise = false, no_refine = false;
-  cal.output = "dlt_coefficients.csv";
+};
+
+CLI::App* add_calibrate(CLI::App& app, CalibrateArgs& a) {
+  a.files.output = "dlt_coefficients.csv";
   auto* sc = app.add_subcommand("calibrate", "11-parameter DLT of each camera from a calibration "
                                              "frame; writes the DLTdv/easyWand/Argus coefficient "
                                              "CSV (11 rows x n cameras, no header)");
-  sc->add_option("--frame", cal.frame, "calibration-frame CSV: x_m,y_m,z_m per point")->required();
-  sc->add_option("--xypts", cal.xypts, "DLTdv xypts CSV with calibration point k as pt<k>")
+  sc->add_option("--frame", a.files.frame, "calibration-frame CSV: x_m,y_m,z_m per point")
       ->required();
-  sc->add_option("--row", cal_row, "data row (1-based) of the xypts file that holds the points")
+  sc->add_option("--xypts", a.files.xypts, "DLTdv xypts CSV with calibration point k as pt<k>")
+      ->required();
+  sc->add_option("--row", a.row, "data row (1-based) of the xypts file that holds the points")
       ->capture_default_str();
-  sc->add_option("--output", cal.output, "coefficient CSV to write")->capture_default_str();
-  sc->add_flag("--no-normalise", no_normalise, "skip Hartley normalisation of the linear solve");
-  sc->add_flag("--no-refine", no_refine, "skip Levenberg-Marquardt refinement of reprojection");
-  sc->add_option("--max-iterations", copt.max_iterations, "Levenberg-Marquardt iterations")
+  sc->add_option("--output", a.files.output, "coefficient CSV to write")->capture_default_str();
+  sc->add_flag("--no-normalise", a.no_normalise, "skip Hartley normalisation of the linear solve");
+  sc->add_flag("--no-refine", a.no_refine, "skip Levenberg-Marquardt refinement of reprojection");
+  sc->add_option("--max-iterations", a.options.max_iterations, "Levenberg-Marquardt iterations")
       ->capture_default_str();
+  return sc;
+}
 
-  // triangulate
+void run_calibrate(CalibrateArgs& a) {
+  a.options.normalise = !a.no_normalise;
+  a.options.refine = !a.no_refine;
+  a.files.row = a.row - 1;
+  const auto cams = calibrate_files(a.files, a.options);
+  for (std::size_t c = 0; c < cams.size(); ++c)
+    fmt::print("camera {}: {} points, reprojection RMS {:.6g} px\n", c + 1, cams[c].points,
+               cams[c].rms_px);
+  fmt::print("wrote {}\n", a.files.output);
+}
+
+struct TriangulateArgs {
   std::string coeffs, xypts, prefix, xy_origin = "bottom-left", dlt_origin = "bottom-left";
-  TriangulateOptions topt;
+  TriangulateOptions options;
   bool allow_empty = false;
+};
+
+CLI::App* add_triangulate(CLI::App& app, TriangulateArgs& a) {
   auto* st = app.add_subcommand("triangulate", "DLTdv xypts.csv -> xyzpts.csv and xyzres.csv "
                                                "(every camera that sees a point, at least two)");
-  st->add_option("--coefficients", coeffs, "DLT coefficient CSV (11 rows x n cameras)")->required();
-  st->add_option("--xypts", xypts, "DLTdv xypts.csv")->required();
-  st->add_option("--prefix", prefix, "output prefix: writes <prefix>xyzpts.csv, <prefix>xyzres.csv")
+  st->add_option("--coefficients", a.coeffs, "DLT coefficient CSV (11 rows x n cameras)")
+      ->required();
+  st->add_option("--xypts", a.xypts, "DLTdv xypts.csv")->required();
+  st->add_option("--prefix", a.prefix,
+                 "output prefix: writes <prefix>xyzpts.csv, <prefix>xyzres.csv")
       ->capture_default_str();
-  st->add_option("--xypts-origin", xy_origin, "pixel origin of the xypts file: bottom-left "
-                                              "(DLTdv, Argus) or top-left")
+  st->add_option("--xypts-origin", a.xy_origin, "pixel origin of the xypts file: bottom-left "
+                                                "(DLTdv, Argus) or top-left")
       ->capture_default_str();
-  st->add_option("--dlt-origin", dlt_origin, "pixel origin the coefficients expect")
+  st->add_option("--dlt-origin", a.dlt_origin, "pixel origin the coefficients expect")
       ->capture_default_str();
-  st->add_option("--flip", topt.flip, "y' = flip - y between the origins (image height, px)")
+  st->add_option("--flip", a.options.flip, "y' = flip - y between the origins (image height, px)")
       ->capture_default_str();
-  st->add_flag("--allow-empty-columns", allow_empty, "accept columns that are NaN in every frame");
+  st->add_flag("--allow-empty-columns", a.allow_empty,
+               "accept columns that are NaN in every frame");
+  return st;
+}
 
-  // fit
-  FitArgs fa;
-  std::string fit_out = "fit";
+void run_triangulate(TriangulateArgs& a) {
+  a.options.xypts_origin = parse_pixel_origin(a.xy_origin);
+  a.options.dlt_origin = parse_pixel_origin(a.dlt_origin);
+  a.options.reject_empty_columns = !a.allow_empty;
+  // An empty prefix means "no files" to triangulate_files; the command always writes.
+  if (a.prefix.empty()) a.prefix = "./";
+  const Tracks3D t = triangulate_files(a.coeffs, a.xypts, a.prefix, a.options);
+  int n = 0;
+  double s = 0;
+  for (double v : t.residual)
+    if (std::isfinite(v)) ++n, s += v;
+  fmt::print("{} frames x {} points: {} reconstructed, mean DLT residual {:.4g} px\nwrote "
+             "{}xyzpts.csv, {}xyzres.csv\n",
+             t.frames, t.points, n, n ? s / n : 0.0, a.prefix, a.prefix);
+}
+
+struct FitCommandArgs {
+  FitArgs fit;
+  std::string output = "fit";
+};
+
+CLI::App* add_fit(CLI::App& app, FitCommandArgs& a) {
   auto* sf = app.add_subcommand("fit", "body and wing frames, kinematic angles, space-time fit of "
                                        "the deformation (Eqs. 3.1-3.3), gap filling, sections");
-  add_fit_options(sf, fa);
-  sf->add_option("--output", fit_out, "output folder: kinematics.csv, sections.csv, "
-                                      "xyzpts_fit.csv, xyzpts_filled.csv, fit.json")
+  add_fit_options(sf, a.fit);
+  sf->add_option("--output", a.output, "output folder: kinematics.csv, sections.csv, "
+                                       "xyzpts_fit.csv, xyzpts_filled.csv, fit.json")
       ->capture_default_str();
+  return sf;
+}
 
-  // export
-  FitArgs ea;
+void run_fit_command(FitCommandArgs& a) {
+  const FitResult r = run_fit(a.fit);
+  write_fit_outputs(a.output, r);
+  fmt::print("frequency {:.5g} Hz, stroke plane {:.4g} deg, amplitude {:.4g} deg, {} gaps "
+             "filled\nwrote {}/\n",
+             r.frequency, r.stroke_plane * 180 / std::numbers::pi,
+             r.amplitude * 180 / std::numbers::pi, r.gaps_filled, a.output);
+}
+
+struct ExportArgs {
+  FitArgs fit;
   std::string morph = "morphing_wing.toml", vtk_dir;
   int n_span = 25, n_chord = 11;
+};
+
+CLI::App* add_export(CLI::App& app, ExportArgs& a) {
   auto* se = app.add_subcommand("export", "fit, then write the morphing wing (TOML) and the "
                                           "reconstructed surface per frame (VTK)");
-  add_fit_options(se, ea);
-  se->add_option("--morphing-wing", morph, "morphing-wing TOML to write")->capture_default_str();
-  se->add_option("--vtk", vtk_dir, "folder for surface_NNNN.vtp + surface.pvd (empty = none)");
-  se->add_option("--n-span", n_span, "surface points along the span")->capture_default_str();
-  se->add_option("--n-chord", n_chord, "surface points along the chord")->capture_default_str();
+  add_fit_options(se, a.fit);
+  se->add_option("--morphing-wing", a.morph, "morphing-wing TOML to write")->capture_default_str();
+  se->add_option("--vtk", a.vtk_dir, "folder for surface_NNNN.vtp + surface.pvd (empty = none)");
+  se->add_option("--n-span", a.n_span, "surface points along the span")->capture_default_str();
+  se->add_option("--n-chord", a.n_chord, "surface points along the chord")->capture_default_str();
+  return se;
+}
 
-  // synth
-  SynthOptions so;
-  std::string synth_out = "synth", synth_origin = "bottom-left";
+void run_export(ExportArgs& a) {
+  const FitResult r = run_fit(a.fit);
+  write_morphing_wing(a.morph, morphing_wing(r));
+  fmt::print("wrote {}\n", a.morph);
+  if (!a.vtk_dir.empty()) {
+    write_surface_vtk(a.vtk_dir, r, a.n_span, a.n_chord);
+    fmt::print("wrote {}/surface.pvd\n", a.vtk_dir);
+  }
+}
+
+struct SynthArgs {
+  SynthOptions o;
+  std::string output = "synth", origin = "bottom-left";
   int hidden_point = 0;
+};
+
+CLI::App* add_synth(CLI::App& app, SynthArgs& a) {
+  auto& so = a.o;
   auto* ss = app.add_subcommand("synth", "synthetic hawkmoth recording (5 cameras, 38 markers, "
                                          "calibration frame of 8 spheres) as DLTdv files");
-  ss->add_option("--output", synth_out, "output folder")->capture_default_str();
+  ss->add_option("--output", a.output, "output folder")->capture_default_str();
   ss->add_option("--frames", so.frames, "frames (1000 fps)")->capture_default_str();
   ss->add_option("--noise", so.noise_px, "pixel noise standard deviation, px")->capture_default_str();
   ss->add_option("--drop", so.drop_fraction, "share of 2-D points removed at random")
       ->capture_default_str();
-  ss->add_option("--hidden-point", hidden_point, "point hidden in every camera (1-based; 0 = none)")
+  ss->add_option("--hidden-point", a.hidden_point,
+                 "point hidden in every camera (1-based; 0 = none)")
       ->capture_default_str();
   ss->add_option("--hidden-start", so.hidden_start, "first hidden frame (0-based)")
       ->capture_default_str();
@@ -166,7 +237,7 @@ int capture_main(int argc, char** argv) {
   ss->add_option("--seed", so.seed, "random seed")->capture_default_str();
   ss->add_flag("--surface-visibility", so.surface_visibility,
                "hide each marker from the cameras on the other side of the wing");
-  ss->add_option("--origin", synth_origin, "pixel origin of the files: bottom-left or top-left")
+  ss->add_option("--origin", a.origin, "pixel origin of the files: bottom-left or top-left")
       ->capture_default_str();
   ss->add_option("--frequency", so.frequency, "wingbeat frequency, Hz")->capture_default_str();
   ss->add_option("--amplitude", so.amplitude_deg, "stroke amplitude, deg")->capture_default_str();
@@ -176,59 +247,46 @@ int capture_main(int argc, char** argv) {
   ss->add_option("--mean-chord", so.mean_chord, "mean chord c_m, m")->capture_default_str();
   ss->add_option("--twist", so.twist_tip_deg, "tip twist amplitude, deg")->capture_default_str();
   ss->add_option("--camber", so.camber, "camber amplitude kappa")->capture_default_str();
+  return ss;
+}
 
+void run_synth(SynthArgs& a) {
+  a.o.origin = parse_pixel_origin(a.origin);
+  a.o.hidden_point = a.hidden_point - 1;
+  const SynthRecording rec = make_synthetic(a.o);
+  write_synthetic(a.output, rec);
+  fmt::print("wrote {}/ ({} frames, {} points, {} cameras)\n", a.output, rec.tracks.frames,
+             rec.tracks.points, rec.tracks.cameras);
+}
+
+}  // namespace
+
+int capture_main(int argc, char** argv) {
+  CLI::App app{"flexfly capture: from DLTdv marker tracks to wing kinematics, deformation and a "
+               "morphing wing (thesis 3.2)",
+               argc > 0 ? argv[0] : "flexfly capture"};
+  app.require_subcommand(1);
+  CalibrateArgs calibrate_args;
+  TriangulateArgs triangulate_args;
+  FitCommandArgs fit_args;
+  ExportArgs export_args;
+  SynthArgs synth_args;
+  // Sub-commands in the order of --help, each with what it runs once parsed.
+  const std::vector<std::pair<CLI::App*, std::function<void()>>> commands = {
+      {add_calibrate(app, calibrate_args), [&] { run_calibrate(calibrate_args); }},
+      {add_triangulate(app, triangulate_args), [&] { run_triangulate(triangulate_args); }},
+      {add_fit(app, fit_args), [&] { run_fit_command(fit_args); }},
+      {add_export(app, export_args), [&] { run_export(export_args); }},
+      {add_synth(app, synth_args), [&] { run_synth(synth_args); }},
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*sc) {
-      copt.normalise = !no_normalise;
-      copt.refine = !no_refine;
-      cal.row = cal_row - 1;
-      const auto cams = calibrate_files(cal, copt);
-      for (std::size_t c = 0; c < cams.size(); ++c)
-        fmt::print("camera {}: {} points, reprojection RMS {:.6g} px\n", c + 1, cams[c].points,
-                   cams[c].rms_px);
-      fmt::print("wrote {}\n", cal.output);
-    } else if (*st) {
-      topt.xypts_origin = parse_pixel_origin(xy_origin);
-      topt.dlt_origin = parse_pixel_origin(dlt_origin);
-      topt.reject_empty_columns = !allow_empty;
-      // An empty prefix means "no files" to triangulate_files; the command always writes.
-      if (prefix.empty()) prefix = "./";
-      const Tracks3D t = triangulate_files(coeffs, xypts, prefix, topt);
-      int n = 0;
-      double s = 0;
-      for (double v : t.residual)
-        if (std::isfinite(v)) ++n, s += v;
-      fmt::print("{} frames x {} points: {} reconstructed, mean DLT residual {:.4g} px\nwrote "
-                 "{}xyzpts.csv, {}xyzres.csv\n",
-                 t.frames, t.points, n, n ? s / n : 0.0, prefix, prefix);
-    } else if (*sf) {
-      const FitResult r = run_fit(fa);
-      write_fit_outputs(fit_out, r);
-      fmt::print("frequency {:.5g} Hz, stroke plane {:.4g} deg, amplitude {:.4g} deg, {} gaps "
-                 "filled\nwrote {}/\n",
-                 r.frequency, r.stroke_plane * 180 / std::numbers::pi,
-                 r.amplitude * 180 / std::numbers::pi, r.gaps_filled, fit_out);
-    } else if (*se) {
-      const FitResult r = run_fit(ea);
-      write_morphing_wing(morph, morphing_wing(r));
-      fmt::print("wrote {}\n", morph);
-      if (!vtk_dir.empty()) {
-        write_surface_vtk(vtk_dir, r, n_span, n_chord);
-        fmt::print("wrote {}/surface.pvd\n", vtk_dir);
-      }
-    } else if (*ss) {
-      so.origin = parse_pixel_origin(synth_origin);
-      so.hidden_point = hidden_point - 1;
-      const SynthRecording rec = make_synthetic(so);
-      write_synthetic(synth_out, rec);
-      fmt::print("wrote {}/ ({} frames, {} points, {} cameras)\n", synth_out, rec.tracks.frames,
-                 rec.tracks.points, rec.tracks.cameras);
-    }
+    for (const auto& [sub, run] : commands)
+      if (*sub) run();
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;

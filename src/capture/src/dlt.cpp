@@ -142,26 +142,29 @@ DltCamera pinhole_dlt(double f_px, double cx, double cy, const Vec3& centre,
   return cam;
 }
 
-CameraCalibration calibrate_camera(const std::vector<Vec3>& points_in,
-                                   const std::vector<Vec2>& pixels_in,
-                                   const CalibrationOptions& options, const std::string& where) {
+namespace {
+
+// The calibration points seen by this camera (finite point and pixels); at least 6.
+void seen_points(const std::vector<Vec3>& points_in, const std::vector<Vec2>& pixels_in,
+                 const std::string& where, std::vector<Vec3>& X, std::vector<Vec2>& x) {
   if (points_in.size() != pixels_in.size())
     throw InputError(fmt::format("{}: {} calibration points but {} pixel pairs", where,
                                  points_in.size(), pixels_in.size()));
-  std::vector<Vec3> X;
-  std::vector<Vec2> x;
   for (std::size_t i = 0; i < points_in.size(); ++i) {
     if (!points_in[i].allFinite() || !pixels_in[i].allFinite()) continue;
     X.push_back(points_in[i]);
     x.push_back(pixels_in[i]);
   }
-  const int n = static_cast<int>(X.size());
-  if (n < 6)
+  if (X.size() < 6)
     throw InputError(fmt::format(
         "{}: expected at least 6 calibration points seen by this camera (11 DLT parameters, 2 "
         "equations per point), found {}",
-        where, n));
-  // Non-coplanarity: the smallest principal extent of the points against the largest.
+        where, X.size()));
+}
+
+// Non-coplanarity: the smallest principal extent of the points against the largest.
+void check_not_coplanar(const std::vector<Vec3>& X, const std::string& where) {
+  const int n = static_cast<int>(X.size());
   Vec3 c = Vec3::Zero();
   for (const auto& p : X) c += p;
   c /= n;
@@ -174,50 +177,70 @@ CameraCalibration calibrate_camera(const std::vector<Vec3>& points_in,
         "{}: the {} calibration points are coplanar (principal extents {:.3g}, {:.3g}, {:.3g} m); "
         "the 3-D DLT needs points that are not all in one plane",
         where, n, s(0), s(1), s(2)));
+}
 
+// Levenberg-Marquardt on the reprojection error, with column scaling; each step solves the
+// damped least-squares problem [J S; sqrt(lambda) I] d = [-r; 0] by QR (no normal equations).
+// Returns the iterations taken.
+int refine(std::array<double, 11>& L, const std::vector<Vec3>& X, const std::vector<Vec2>& x,
+           int max_iterations) {
+  const int n = static_cast<int>(X.size());
+  int iterations = 0;
+  double lambda = 1e-3;
+  VecX r;
+  MatX J;
+  residuals(L, X, x, r, &J);
+  double cost = r.squaredNorm();
+  for (int it = 0; it < max_iterations; ++it) {
+    VecX scale(11);
+    for (int k = 0; k < 11; ++k) scale(k) = J.col(k).norm() > 0 ? 1 / J.col(k).norm() : 1;
+    bool improved = false;
+    for (int tries = 0; tries < 12 && !improved; ++tries) {
+      MatX A(2 * n + 11, 11);
+      A.topRows(2 * n) = J * scale.asDiagonal();
+      A.bottomRows(11) = std::sqrt(lambda) * MatX::Identity(11, 11);
+      VecX b = VecX::Zero(2 * n + 11);
+      b.head(2 * n) = -r;
+      const VecX d = scale.cwiseProduct(A.colPivHouseholderQr().solve(b));
+      std::array<double, 11> trial = L;
+      for (int k = 0; k < 11; ++k) trial[k] += d(k);
+      VecX rt;
+      residuals(trial, X, x, rt, nullptr);
+      if (rt.squaredNorm() < cost) {
+        const double drop = cost - rt.squaredNorm();
+        L = trial;
+        cost = rt.squaredNorm();
+        lambda = std::max(lambda / 3, 1e-12);
+        improved = true;
+        iterations = it + 1;
+        if (drop <= 1e-14 * cost) it = max_iterations;  // converged
+      } else {
+        lambda *= 4;
+      }
+    }
+    if (!improved) break;
+    residuals(L, X, x, r, &J);
+  }
+  return iterations;
+}
+
+}  // namespace
+
+CameraCalibration calibrate_camera(const std::vector<Vec3>& points_in,
+                                   const std::vector<Vec2>& pixels_in,
+                                   const CalibrationOptions& options, const std::string& where) {
+  std::vector<Vec3> X;
+  std::vector<Vec2> x;
+  seen_points(points_in, pixels_in, where, X, x);
+  check_not_coplanar(X, where);
   CameraCalibration out;
-  out.points = n;
+  out.points = static_cast<int>(X.size());
   std::array<double, 11> L = options.normalise ? linear_normalised(X, x, where) : linear_direct(X, x);
   VecX r;
   residuals(L, X, x, r, nullptr);
   out.rms_linear_px = rms(r);
   if (options.refine) {
-    // Levenberg-Marquardt with column scaling; each step solves the damped least-squares problem
-    // [J S; sqrt(lambda) I] d = [-r; 0] by QR (no normal equations).
-    double lambda = 1e-3;
-    MatX J;
-    residuals(L, X, x, r, &J);
-    double cost = r.squaredNorm();
-    for (int it = 0; it < options.max_iterations; ++it) {
-      VecX scale(11);
-      for (int k = 0; k < 11; ++k) scale(k) = J.col(k).norm() > 0 ? 1 / J.col(k).norm() : 1;
-      bool improved = false;
-      for (int tries = 0; tries < 12 && !improved; ++tries) {
-        MatX A(2 * n + 11, 11);
-        A.topRows(2 * n) = J * scale.asDiagonal();
-        A.bottomRows(11) = std::sqrt(lambda) * MatX::Identity(11, 11);
-        VecX b = VecX::Zero(2 * n + 11);
-        b.head(2 * n) = -r;
-        const VecX d = scale.cwiseProduct(A.colPivHouseholderQr().solve(b));
-        std::array<double, 11> trial = L;
-        for (int k = 0; k < 11; ++k) trial[k] += d(k);
-        VecX rt;
-        residuals(trial, X, x, rt, nullptr);
-        if (rt.squaredNorm() < cost) {
-          const double drop = cost - rt.squaredNorm();
-          L = trial;
-          cost = rt.squaredNorm();
-          lambda = std::max(lambda / 3, 1e-12);
-          improved = true;
-          out.iterations = it + 1;
-          if (drop <= 1e-14 * cost) it = options.max_iterations;  // converged
-        } else {
-          lambda *= 4;
-        }
-      }
-      if (!improved) break;
-      residuals(L, X, x, r, &J);
-    }
+    out.iterations = refine(L, X, x, options.max_iterations);
     residuals(L, X, x, r, nullptr);
   }
   out.camera.L = L;

@@ -92,20 +92,16 @@ SectionState FitResult::section(double xs, double t) const {
   return s;
 }
 
-FitResult fit_recording(const Tracks3D& tr, const MarkerLayout& layout, const FitOptions& opt,
-                        const std::string& source) {
-  FitResult r;
-  r.options = opt;
-  r.layout = layout;
-  r.frames = tr.frames;
+namespace {
+
+void check_inputs(const Tracks3D& tr, const MarkerLayout& layout, const FitOptions& opt,
+                  const std::string& source) {
   if (tr.frames < 2) throw InputError(fmt::format("{}: expected at least 2 frames", source));
   if (!(opt.fps > 0)) throw InputError(fmt::format("fps: expected > 0, found {}", opt.fps));
-  const int head = opt.head - 1, dorsal = opt.dorsal - 1, tail = opt.tail - 1,
-            base = opt.wing_base - 1;
-  check_point(head, tr, source, "the head marker");
-  check_point(dorsal, tr, source, "the dorsal marker");
-  check_point(tail, tr, source, "the tail marker");
-  check_point(base, tr, source, "the wing-base marker");
+  check_point(opt.head - 1, tr, source, "the head marker");
+  check_point(opt.dorsal - 1, tr, source, "the dorsal marker");
+  check_point(opt.tail - 1, tr, source, "the tail marker");
+  check_point(opt.wing_base - 1, tr, source, "the wing-base marker");
   int n_frame_markers = 0;
   for (const auto& m : layout.markers) {
     check_point(m.point, tr, source, "a wing marker of the layout");
@@ -115,27 +111,35 @@ FitResult fit_recording(const Tracks3D& tr, const MarkerLayout& layout, const Fi
     throw InputError(fmt::format("marker layout: expected at least 2 frame markers (column "
                                  "'frame_marker' = 1) besides the wing base, found {}",
                                  n_frame_markers));
-  r.planform = marker_planform(layout);
-  const double span = opt.span > 0 ? opt.span : layout.span();
-  const double chord = opt.chord > 0 ? opt.chord : layout.max_chord();
+}
 
+// Time, body and heading frames, and the wing base, per frame from the body markers.
+void fit_body(FitResult& r, const Tracks3D& tr, const FitOptions& opt, const std::string& source) {
   const int N = tr.frames;
   r.time.resize(N);
   for (int f = 0; f < N; ++f) r.time[f] = f / opt.fps;
-  const auto H = interpolated(tr, head, source, "head marker");
-  const auto D = interpolated(tr, dorsal, source, "dorsal marker");
-  const auto T = interpolated(tr, tail, source, "tail marker");
-  r.wing_base = interpolated(tr, base, source, "wing-base marker");
+  const auto H = interpolated(tr, opt.head - 1, source, "head marker");
+  const auto D = interpolated(tr, opt.dorsal - 1, source, "dorsal marker");
+  const auto T = interpolated(tr, opt.tail - 1, source, "tail marker");
+  r.wing_base = interpolated(tr, opt.wing_base - 1, source, "wing-base marker");
   r.body.resize(N);
   r.heading.resize(N);
   for (int f = 0; f < N; ++f) {
     r.body[f] = body_frame(H[f], D[f], T[f]);
     r.heading[f] = heading_frame(r.body[f].col(0));
   }
+}
 
-  // Raw wing rotation per frame from the frame markers.
-  std::vector<Mat3> Rw(N, Mat3::Identity());
-  std::vector<char> ok(N, 0);
+// Raw wing rotation per frame (global <- wing) from the frame markers; ok where they fix it.
+struct RawWingRotations {
+  std::vector<Mat3> R;
+  std::vector<char> ok;
+};
+
+RawWingRotations raw_wing_rotations(const Tracks3D& tr, const MarkerLayout& layout,
+                                    const FitOptions& opt, const std::string& source) {
+  const int N = tr.frames, base = opt.wing_base - 1;
+  RawWingRotations w{std::vector<Mat3>(N, Mat3::Identity()), std::vector<char>(N, 0)};
   for (int f = 0; f < N; ++f) {
     if (!tr.valid(f, base)) continue;
     std::vector<Vec3> p, q;
@@ -144,105 +148,137 @@ FitResult fit_recording(const Tracks3D& tr, const MarkerLayout& layout, const Fi
         p.push_back(m.position);
         q.push_back(tr.at(f, m.point) - tr.at(f, base));
       }
-    ok[f] = best_rotation(p, q, Rw[f]) ? 1 : 0;
+    w.ok[f] = best_rotation(p, q, w.R[f]) ? 1 : 0;
   }
-  const int n_ok = static_cast<int>(std::count(ok.begin(), ok.end(), 1));
+  const int n_ok = static_cast<int>(std::count(w.ok.begin(), w.ok.end(), 1));
   if (n_ok < 2 * opt.kinematic_order + 2)
     throw SolverError(fmt::format("{}: the wing frame is determined in only {} of {} frames "
                                   "(frame markers missing), too few for a Fourier series of "
                                   "order {}",
                                   source, n_ok, N, opt.kinematic_order));
+  return w;
+}
 
-  // Stroke plane: the plane through the wing base that best holds the span axis.
-  Mat3 S = Mat3::Zero();
-  for (int f = 0; f < N; ++f)
-    if (ok[f]) {
-      const Vec3 e = r.heading[f].transpose() * Rw[f].col(0);
-      S += e * e.transpose();
-    }
+// Angle of the plane that best holds the span axes e of S = sum e e^T: its normal is the
+// eigenvector of the smallest eigenvalue, taken with n_z >= 0.
+double plane_angle(const Mat3& S) {
   Eigen::SelfAdjointEigenSolver<Mat3> es(S);
   Vec3 nrm = es.eigenvectors().col(0);
   if (nrm.z() < 0) nrm = -nrm;
-  r.stroke_plane = std::atan2(nrm.x(), nrm.z());
+  return std::atan2(nrm.x(), nrm.z());
+}
 
-  // Angles per frame in the stroke-plane frame of angle beta, and their Fourier series.
-  std::vector<double> ph(N), th(N), al(N);
-  auto angles_for = [&](double beta) {
-    r.measured.assign(N, WingAngles{kNaN, kNaN, kNaN});
-    ph.assign(N, kNaN), th.assign(N, kNaN), al.assign(N, kNaN);
-    double prev_alpha = kNaN;
-    for (int f = 0; f < N; ++f) {
-      if (!ok[f]) continue;
-      const Mat3 Rs = stroke_plane_frame(r.heading[f], beta);
-      WingAngles a = wing_angles(Rs.transpose() * Rw[f]);
-      if (std::isfinite(prev_alpha)) a.feathering = unwrap_near(a.feathering, prev_alpha);
-      prev_alpha = a.feathering;
-      r.measured[f] = a;
-      ph[f] = a.positional, th[f] = a.elevation, al[f] = a.feathering;
+// Stroke plane of the raw samples: the plane through the wing base that best holds the span axis.
+double sampled_stroke_plane(const FitResult& r, const RawWingRotations& w) {
+  Mat3 S = Mat3::Zero();
+  for (int f = 0; f < r.frames; ++f)
+    if (w.ok[f]) {
+      const Vec3 e = r.heading[f].transpose() * w.R[f].col(0);
+      S += e * e.transpose();
     }
-  };
-  auto fit_series = [&] {
-    r.positional = fit_fourier(r.time, ph, r.frequency, opt.kinematic_order);
-    r.elevation = fit_fourier(r.time, th, r.frequency, opt.kinematic_order);
-    r.feathering = fit_fourier(r.time, al, r.frequency, opt.kinematic_order);
-  };
-  angles_for(r.stroke_plane);
-  r.frequency = opt.frequency > 0
-                    ? opt.frequency
-                    : estimate_frequency(r.time, ph, opt.kinematic_order, opt.f_min, opt.f_max);
-  fit_series();
-  // The stroke plane proper: the least-squares plane of the span axis over one whole wingbeat of
-  // the fitted series (a record that is not a whole number of wingbeats biases the plane of the
-  // raw samples). Fixed-point iteration: beta -> angles -> series -> plane -> beta.
-  for (int it = 0; it < 20; ++it) {
-    const int M = 720;
-    Mat3 Sc = Mat3::Zero();
-    for (int k = 0; k < M; ++k) {
-      const double t = k / (M * r.frequency);
-      const Vec3 e = rot_y(r.stroke_plane) * stroke_to_wing(r.angles(t)).col(0);
-      Sc += e * e.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Mat3> ec(Sc);
-    Vec3 nc = ec.eigenvectors().col(0);
-    if (nc.z() < 0) nc = -nc;
-    const double beta = std::atan2(nc.x(), nc.z());
-    const double change = std::abs(beta - r.stroke_plane);
-    r.stroke_plane = beta;
-    angles_for(r.stroke_plane);
-    fit_series();
-    if (change < 1e-13) break;
+  return plane_angle(S);
+}
+
+// Stroke plane of the fitted series: the plane of the span axis over one whole wingbeat.
+double series_stroke_plane(const FitResult& r) {
+  const int M = 720;
+  Mat3 Sc = Mat3::Zero();
+  for (int k = 0; k < M; ++k) {
+    const double t = k / (M * r.frequency);
+    const Vec3 e = rot_y(r.stroke_plane) * stroke_to_wing(r.angles(t)).col(0);
+    Sc += e * e.transpose();
   }
+  return plane_angle(Sc);
+}
+
+struct AngleSamples {
+  std::vector<double> positional, elevation, feathering;
+};
+
+// Angles per frame in the stroke-plane frame of angle beta (feathering unwrapped along the
+// record), into r.measured and `s`.
+void measure_angles(FitResult& r, const RawWingRotations& w, double beta, AngleSamples& s) {
+  const int N = r.frames;
+  r.measured.assign(N, WingAngles{kNaN, kNaN, kNaN});
+  s.positional.assign(N, kNaN), s.elevation.assign(N, kNaN), s.feathering.assign(N, kNaN);
+  double prev_alpha = kNaN;
+  for (int f = 0; f < N; ++f) {
+    if (!w.ok[f]) continue;
+    const Mat3 Rs = stroke_plane_frame(r.heading[f], beta);
+    WingAngles a = wing_angles(Rs.transpose() * w.R[f]);
+    if (std::isfinite(prev_alpha)) a.feathering = unwrap_near(a.feathering, prev_alpha);
+    prev_alpha = a.feathering;
+    r.measured[f] = a;
+    s.positional[f] = a.positional, s.elevation[f] = a.elevation, s.feathering[f] = a.feathering;
+  }
+}
+
+void fit_series(FitResult& r, const AngleSamples& s, int order) {
+  r.positional = fit_fourier(r.time, s.positional, r.frequency, order);
+  r.elevation = fit_fourier(r.time, s.elevation, r.frequency, order);
+  r.feathering = fit_fourier(r.time, s.feathering, r.frequency, order);
+}
+
+double stroke_amplitude(const FitResult& r) {
   double pmin = 1e300, pmax = -1e300;
   for (int k = 0; k < 2000; ++k) {
     const double v = r.positional(k / (2000 * r.frequency));
     pmin = std::min(pmin, v), pmax = std::max(pmax, v);
   }
-  r.amplitude = pmax - pmin;
+  return pmax - pmin;
+}
 
-  // Displacements in wing coordinates, fitted by Eq. 3.1.
+// Stroke plane, frequency, Fourier series of the angles and the amplitude.
+void fit_kinematics(FitResult& r, const RawWingRotations& w, const FitOptions& opt) {
+  AngleSamples s;
+  r.stroke_plane = sampled_stroke_plane(r, w);
+  measure_angles(r, w, r.stroke_plane, s);
+  r.frequency = opt.frequency > 0 ? opt.frequency
+                                  : estimate_frequency(r.time, s.positional, opt.kinematic_order,
+                                                       opt.f_min, opt.f_max);
+  fit_series(r, s, opt.kinematic_order);
+  // The stroke plane proper is that of the fitted series over one whole wingbeat (a record that
+  // is not a whole number of wingbeats biases the plane of the raw samples). Fixed-point
+  // iteration: beta -> angles -> series -> plane -> beta.
+  for (int it = 0; it < 20; ++it) {
+    const double beta = series_stroke_plane(r);
+    const double change = std::abs(beta - r.stroke_plane);
+    r.stroke_plane = beta;
+    measure_angles(r, w, r.stroke_plane, s);
+    fit_series(r, s, opt.kinematic_order);
+    if (change < 1e-13) break;
+  }
+  r.amplitude = stroke_amplitude(r);
+}
+
+// Displacements of the wing markers in wing coordinates, fitted by Eq. 3.1.
+SpaceTimeFit fit_deformation(const FitResult& r, const Tracks3D& tr, const FitOptions& opt) {
   SpaceTimeBasis basis = opt.basis;
   if (!(basis.T > 0)) basis.T = 0.5 / r.frequency;
-  basis.x_scale = span;
-  basis.y_scale = chord;
+  basis.x_scale = opt.span > 0 ? opt.span : r.layout.span();
+  basis.y_scale = opt.chord > 0 ? opt.chord : r.layout.max_chord();
   std::vector<Vec3> xyt, disp;
-  for (int f = 0; f < N; ++f) {
+  for (int f = 0; f < r.frames; ++f) {
     const Mat3 R = r.wing_rotation(f);
-    for (const auto& m : layout.markers) {
+    for (const auto& m : r.layout.markers) {
       if (!tr.valid(f, m.point)) continue;
       const Vec3 local = R.transpose() * (tr.at(f, m.point) - r.wing_base[f]);
       xyt.emplace_back(m.position.x(), m.position.y(), r.time[f]);
       disp.push_back(local - m.position);
     }
   }
-  r.deformation = fit_space_time(xyt, disp, basis, opt.solver);
+  return fit_space_time(xyt, disp, basis, opt.solver);
+}
 
-  // Fitted and gap-filled tracks.
+// Fitted tracks, and the measured ones with their gaps filled from the fit.
+void fill_tracks(FitResult& r, const Tracks3D& tr) {
+  const int N = r.frames;
   r.fitted = Tracks3D(N, tr.points);
   r.filled = tr;
   r.gap.assign(static_cast<std::size_t>(N) * tr.points, 0);
   for (int f = 0; f < N; ++f) {
     for (int p = 0; p < tr.points; ++p) r.fitted.at(f, p) = tr.at(f, p);
-    for (const auto& m : layout.markers) {
+    for (const auto& m : r.layout.markers) {
       const Vec3 X = r.wing_point(f, m.position.x(), m.position.y(), m.position.z());
       r.fitted.at(f, m.point) = X;
       if (!tr.valid(f, m.point)) {
@@ -252,6 +288,22 @@ FitResult fit_recording(const Tracks3D& tr, const MarkerLayout& layout, const Fi
       }
     }
   }
+}
+
+}  // namespace
+
+FitResult fit_recording(const Tracks3D& tr, const MarkerLayout& layout, const FitOptions& opt,
+                        const std::string& source) {
+  check_inputs(tr, layout, opt, source);
+  FitResult r;
+  r.options = opt;
+  r.layout = layout;
+  r.frames = tr.frames;
+  r.planform = marker_planform(layout);
+  fit_body(r, tr, opt, source);
+  fit_kinematics(r, raw_wing_rotations(tr, layout, opt, source), opt);
+  r.deformation = fit_deformation(r, tr, opt);
+  fill_tracks(r, tr);
   log::info("capture fit: f = {:.4g} Hz, stroke plane {:.3f} deg, amplitude {:.3f} deg, "
             "deformation rms ({:.3g}, {:.3g}, {:.3g}) m, {} gaps filled",
             r.frequency, r.stroke_plane * 180 / std::numbers::pi,

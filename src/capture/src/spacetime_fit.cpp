@@ -77,6 +77,21 @@ Vec3 SpaceTimeFit::rate(double x, double y, double t) const {
   return coefficients.transpose() * phi;
 }
 
+namespace {
+// Least-squares coefficients from a rank-revealing decomposition (QR or SVD) of the basis matrix;
+// the data must determine every coefficient.
+template <class Decomposition>
+void solve_full_rank(Decomposition& dec, const Eigen::MatrixX3d& B, SpaceTimeFit& fit) {
+  dec.setThreshold(1e-10);
+  fit.rank = static_cast<int>(dec.rank());
+  if (fit.rank < fit.basis.size())
+    throw SolverError(fmt::format("space-time fit: the data determine only {} of the {} "
+                                  "coefficients ({}); reduce the index ranges or add markers",
+                                  fit.rank, fit.basis.size(), fit.basis.describe()));
+  fit.coefficients = dec.solve(B);
+}
+}  // namespace
+
 SpaceTimeFit fit_space_time(const std::vector<Vec3>& xyt, const std::vector<Vec3>& d,
                             const SpaceTimeBasis& basis, LsqSolver solver) {
   basis.validate();
@@ -98,22 +113,10 @@ SpaceTimeFit fit_space_time(const std::vector<Vec3>& xyt, const std::vector<Vec3
   fit.observations = n;
   if (solver == LsqSolver::qr) {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-    qr.setThreshold(1e-10);
-    fit.rank = static_cast<int>(qr.rank());
-    if (fit.rank < m)
-      throw SolverError(fmt::format("space-time fit: the data determine only {} of the {} "
-                                    "coefficients ({}); reduce the index ranges or add markers",
-                                    fit.rank, m, basis.describe()));
-    fit.coefficients = qr.solve(B);
+    solve_full_rank(qr, B, fit);
   } else {
     Eigen::BDCSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    svd.setThreshold(1e-10);
-    fit.rank = static_cast<int>(svd.rank());
-    if (fit.rank < m)
-      throw SolverError(fmt::format("space-time fit: the data determine only {} of the {} "
-                                    "coefficients ({}); reduce the index ranges or add markers",
-                                    fit.rank, m, basis.describe()));
-    fit.coefficients = svd.solve(B);
+    solve_full_rank(svd, B, fit);
   }
   const Eigen::MatrixX3d R = A * fit.coefficients - B;
   for (int k = 0; k < 3; ++k) fit.rms(k) = std::sqrt(R.col(k).squaredNorm() / n);

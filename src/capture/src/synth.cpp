@@ -11,11 +11,10 @@
 #include <random>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::capture {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180;
 
 // Body markers in the body frame (origin at the right wing base, x forward, y left, z dorsal):
 // head, dorsal thorax, abdomen tip, wing base. Head and tail share y and z, so the body frame
@@ -84,22 +83,19 @@ Vec3 SynthRecording::true_deformation(double x, double y, double t) const {
   return {0.0, y * (std::cos(a) - 1), y * std::sin(a) - 4 * kappa * (x / R) * y * (y + c0) / c0};
 }
 
-SynthRecording make_synthetic(const SynthOptions& o) {
+namespace {
+
+void check_options(const SynthOptions& o) {
   if (o.frames < 2) throw InputError("synth: expected frames >= 2");
   if (!(o.noise_px >= 0)) throw InputError("synth: expected noise_px >= 0");
   if (!(o.drop_fraction >= 0 && o.drop_fraction < 1))
     throw InputError("synth: expected 0 <= drop_fraction < 1");
-  SynthRecording r;
-  r.options = o;
-  const double R = o.span;
-  r.layout = synthetic_layout(R, r.root_chord(), o.thickness);
-  const int n_points = 4 + static_cast<int>(r.layout.markers.size());
-  r.heading = rot_z(o.body_yaw_deg * kDeg);
-  const Mat3 body = r.heading * rot_y(-o.body_pitch_deg * kDeg);
-  r.stroke_plane = o.stroke_plane_deg * kDeg;
-  const Mat3 Rs = stroke_plane_frame(r.heading, r.stroke_plane);
+}
 
-  // True 3-D positions.
+// True 3-D positions of every marker, and time, wing base and angles per frame. `Rs`: global <-
+// stroke plane, `body`: global <- body.
+void true_motion(SynthRecording& r, const Mat3& Rs, const Mat3& body, int n_points) {
+  const SynthOptions& o = r.options;
   r.truth = Tracks3D(o.frames, n_points);
   for (int f = 0; f < o.frames; ++f) {
     const double t = f / o.fps;
@@ -115,12 +111,13 @@ SynthRecording make_synthetic(const SynthOptions& o) {
       r.truth.at(f, m.point) = base + Rw * local;
     }
   }
+}
 
-  // Cameras looking at the centre of the volume that the wing sweeps (right of the body).
-  const Vec3 centre = r.heading * Vec3(-0.005, -0.02, 0);
-  const double size = o.image_size;
-  std::vector<DltCamera> top_left;
-  std::vector<Vec3> centres;
+// The cameras of kCameras looking at `centre`, pixels from the top-left corner; their centres
+// into `centres`.
+std::vector<DltCamera> top_left_cameras(const Vec3& centre, double size,
+                                        std::vector<Vec3>& centres) {
+  std::vector<DltCamera> cams;
   for (const auto& c : kCameras) {
     const double az = c.azimuth_deg * kDeg, el = c.elevation_deg * kDeg;
     const Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
@@ -133,40 +130,57 @@ SynthRecording make_synthetic(const SynthOptions& o) {
     Rwc.row(0) = xc.transpose();
     Rwc.row(1) = yc.transpose();
     Rwc.row(2) = zc.transpose();
-    top_left.push_back(pinhole_dlt(c.f_px, size / 2 + c.dcx, size / 2 + c.dcy, C, Rwc));
+    cams.push_back(pinhole_dlt(c.f_px, size / 2 + c.dcx, size / 2 + c.dcy, C, Rwc));
   }
-  // The same cameras in the pixel convention of the files: v' = size - v.
-  r.cameras = top_left;
-  if (o.origin == PixelOrigin::bottom_left)
-    for (auto& cam : r.cameras) {
+  return cams;
+}
+
+// The same cameras in the pixel convention of the files: v' = size - v.
+std::vector<DltCamera> in_origin(std::vector<DltCamera> cams, PixelOrigin origin, double size) {
+  if (origin == PixelOrigin::bottom_left)
+    for (auto& cam : cams) {
       auto& L = cam.L;
       for (int k = 0; k < 3; ++k) L[4 + k] = size * L[8 + k] - L[4 + k];
       L[7] = size - L[7];
     }
+  return cams;
+}
 
-  // Calibration frame: 8 spheres at the corners of a box around the volume.
-  for (int k = 0; k < 8; ++k)
-    r.frame_points.push_back(centre + Vec3((k & 1) ? 0.05 : -0.05, (k & 2) ? 0.055 : -0.055,
-                                           (k & 4) ? 0.045 : -0.04));
+// Projections with Gaussian pixel noise, all from one generator: a seed gives one recording.
+struct Imaging {
+  Imaging(std::uint64_t seed, double pixel_noise, double image_size)
+      : rng(seed), noise_px(pixel_noise), size(image_size) {}
+  std::mt19937_64 rng;
+  std::normal_distribution<double> noise{0.0, 1.0};
+  double noise_px, size;
 
-  std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  const int nc = static_cast<int>(top_left.size());
-  auto pixel = [&](int c, const Vec3& X) {
-    Vec2 uv = r.cameras[c].project(X);
-    if (o.noise_px > 0) uv += o.noise_px * Vec2(noise(rng), noise(rng));
+  Vec2 pixel(const DltCamera& camera, const Vec3& X) {
+    Vec2 uv = camera.project(X);
+    if (noise_px > 0) uv += noise_px * Vec2(noise(rng), noise(rng));
     return uv;
-  };
-  auto inside = [&](const Vec2& uv) {
+  }
+  bool inside(const Vec2& uv) const {
     return uv.x() >= 0 && uv.x() <= size && uv.y() >= 0 && uv.y() <= size;
-  };
+  }
+};
+
+void image_calibration(SynthRecording& r, Imaging& im) {
+  const int nc = static_cast<int>(r.cameras.size());
   r.calibration = Tracks2D(1, 8, nc);
   for (int p = 0; p < 8; ++p)
     for (int c = 0; c < nc; ++c) {
-      const Vec2 uv = pixel(c, r.frame_points[p]);
-      if (!inside(uv)) throw SolverError("synth: a calibration sphere is outside an image");
+      const Vec2 uv = im.pixel(r.cameras[c], r.frame_points[p]);
+      if (!im.inside(uv)) throw SolverError("synth: a calibration sphere is outside an image");
       r.calibration.set(0, p, c, uv);
     }
+}
+
+// Marker pixels of every frame, without those outside the image or, with surface_visibility,
+// on the far side of the wing.
+void image_tracks(SynthRecording& r, Imaging& im, const Mat3& Rs,
+                  const std::vector<Vec3>& centres) {
+  const SynthOptions& o = r.options;
+  const int nc = static_cast<int>(r.cameras.size()), n_points = r.truth.points;
   r.tracks = Tracks2D(o.frames, n_points, nc);
   std::vector<int> surface(n_points, 0);
   for (const auto& m : r.layout.markers) surface[m.point] = m.surface;
@@ -174,16 +188,20 @@ SynthRecording make_synthetic(const SynthOptions& o) {
     const Vec3 normal = (Rs * stroke_to_wing(r.angles[f])).col(2);
     for (int p = 0; p < n_points; ++p)
       for (int c = 0; c < nc; ++c) {
-        const Vec2 uv = pixel(c, r.truth.at(f, p));
+        const Vec2 uv = im.pixel(r.cameras[c], r.truth.at(f, p));
         const bool facing =
             !o.surface_visibility || surface[p] == 0 ||
             surface[p] * normal.dot(centres[c] - r.truth.at(f, p)) > 0;
-        if (!inside(uv)) ++r.out_of_image;
+        if (!im.inside(uv)) ++r.out_of_image;
         else if (!facing) ++r.back_side;
         else r.tracks.set(f, p, c, uv);
       }
   }
-  // Occlusions: an exact share of the 2-D points removed at random, and one hidden marker.
+}
+
+// Occlusions: an exact share of the 2-D points removed at random, and one hidden marker.
+void occlude(SynthRecording& r, std::mt19937_64& rng) {
+  const SynthOptions& o = r.options;
   if (o.drop_fraction > 0) {
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < r.tracks.uv.size(); i += 2)
@@ -193,10 +211,41 @@ SynthRecording make_synthetic(const SynthOptions& o) {
     for (std::size_t k = 0; k < n_drop; ++k) r.tracks.uv[idx[k]] = r.tracks.uv[idx[k] + 1] = kNaN;
   }
   if (o.hidden_point >= 0 && o.hidden_frames > 0) {
-    if (o.hidden_point >= n_points) throw InputError("synth: hidden_point out of range");
+    if (o.hidden_point >= r.tracks.points) throw InputError("synth: hidden_point out of range");
     for (int f = o.hidden_start; f < std::min(o.frames, o.hidden_start + o.hidden_frames); ++f)
-      for (int c = 0; c < nc; ++c) r.tracks.set(f, o.hidden_point, c, Vec2(kNaN, kNaN));
+      for (int c = 0; c < r.tracks.cameras; ++c)
+        r.tracks.set(f, o.hidden_point, c, Vec2(kNaN, kNaN));
   }
+}
+
+}  // namespace
+
+SynthRecording make_synthetic(const SynthOptions& o) {
+  check_options(o);
+  SynthRecording r;
+  r.options = o;
+  r.layout = synthetic_layout(o.span, r.root_chord(), o.thickness);
+  const int n_points = 4 + static_cast<int>(r.layout.markers.size());
+  r.heading = rot_z(o.body_yaw_deg * kDeg);
+  const Mat3 body = r.heading * rot_y(-o.body_pitch_deg * kDeg);
+  r.stroke_plane = o.stroke_plane_deg * kDeg;
+  const Mat3 Rs = stroke_plane_frame(r.heading, r.stroke_plane);
+  true_motion(r, Rs, body, n_points);
+
+  // Cameras looking at the centre of the volume that the wing sweeps (right of the body).
+  const Vec3 centre = r.heading * Vec3(-0.005, -0.02, 0);
+  const double size = o.image_size;
+  std::vector<Vec3> centres;
+  r.cameras = in_origin(top_left_cameras(centre, size, centres), o.origin, size);
+  // Calibration frame: 8 spheres at the corners of a box around the volume.
+  for (int k = 0; k < 8; ++k)
+    r.frame_points.push_back(centre + Vec3((k & 1) ? 0.05 : -0.05, (k & 2) ? 0.055 : -0.055,
+                                           (k & 4) ? 0.045 : -0.04));
+
+  Imaging im(o.seed, o.noise_px, size);
+  image_calibration(r, im);
+  image_tracks(r, im, Rs, centres);
+  occlude(r, im.rng);
   return r;
 }
 
@@ -209,26 +258,28 @@ void write_synthetic(const std::string& dir, const SynthRecording& r) {
   write_dlt_coefficients(dir + "/true_dlt_coefficients.csv", r.cameras);
   write_xyzpts(dir + "/true_xyzpts.csv", r.truth);
   const auto& o = r.options;
-  nlohmann::json j;
-  j["span_m"] = o.span;
-  j["mean_chord_m"] = o.mean_chord;
-  j["frequency_hz"] = o.frequency;
-  j["amplitude_deg"] = o.amplitude_deg;
-  j["stroke_plane_deg"] = o.stroke_plane_deg;
-  j["frames"] = o.frames;
-  j["fps"] = o.fps;
-  j["image_size_px"] = o.image_size;
-  j["noise_px"] = o.noise_px;
-  j["drop_fraction"] = o.drop_fraction;
-  j["hidden_point"] = o.hidden_point + 1;
-  j["hidden_start"] = o.hidden_start;
-  j["hidden_frames"] = o.hidden_frames;
-  j["pixel_origin"] = to_string(o.origin);
-  j["seed"] = o.seed;
-  j["body_markers"] = {{"head", 1}, {"dorsal", 2}, {"tail", 3}, {"wing_base", 4}};
-  j["out_of_image"] = r.out_of_image;
-  j["surface_visibility"] = o.surface_visibility;
-  j["back_side"] = r.back_side;
+  // nlohmann::json keeps the keys sorted: synth.json lists them alphabetically.
+  const nlohmann::json j = {
+      {"span_m", o.span},
+      {"mean_chord_m", o.mean_chord},
+      {"frequency_hz", o.frequency},
+      {"amplitude_deg", o.amplitude_deg},
+      {"stroke_plane_deg", o.stroke_plane_deg},
+      {"frames", o.frames},
+      {"fps", o.fps},
+      {"image_size_px", o.image_size},
+      {"noise_px", o.noise_px},
+      {"drop_fraction", o.drop_fraction},
+      {"hidden_point", o.hidden_point + 1},
+      {"hidden_start", o.hidden_start},
+      {"hidden_frames", o.hidden_frames},
+      {"pixel_origin", to_string(o.origin)},
+      {"seed", o.seed},
+      {"body_markers", {{"head", 1}, {"dorsal", 2}, {"tail", 3}, {"wing_base", 4}}},
+      {"out_of_image", r.out_of_image},
+      {"surface_visibility", o.surface_visibility},
+      {"back_side", r.back_side},
+  };
   std::ofstream(dir + "/synth.json") << j.dump(2) << '\n';
   // True kinematics, for comparison with the fit.
   std::ofstream k(dir + "/true_kinematics.csv");

@@ -2,17 +2,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <map>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "flexfly/cfd/overset_flow.hpp"
-#include "flexfly/cfd/wing_sections.hpp"
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
 #include "flexfly/fluid/forces.hpp"
-#include "flexfly/fluid/output.hpp"
-#include "flexfly/io/vtk.hpp"
 #include "flexfly/overset/hawkmoth.hpp"
 
 namespace flexfly::cfd {
@@ -29,15 +25,47 @@ fluid::NodeBox to_fluid(const overset::Block& b, const Vec3& origin, double leng
 }
 
 // Phase average of the viscous shares: the series' averaging with C_v, C_h replaced by them.
-ViscousShare viscous_average(const quasisteady::TimeSeries& series, const std::vector<ViscousShare>& viscous,
-                             double from, double to) {
-  quasisteady::TimeSeries v = series;
-  for (std::size_t n = 0; n < v.samples.size(); ++n) {
-    v.samples[n].cv = viscous[n].cv;
-    v.samples[n].ch = viscous[n].ch;
+ViscousShare viscous_average(const std::vector<RevolvingSample>& history, double from, double to) {
+  TimeSeries v;
+  for (const RevolvingSample& h : history) {
+    v.samples.push_back(h.loads);
+    v.samples.back().cv = h.viscous.cv;
+    v.samples.back().ch = h.viscous.ch;
   }
-  const quasisteady::PhaseAverage a = quasisteady::phase_average(v, from, to);
+  const PhaseAverage a = phase_average(v, from, to);
   return {a.cv, a.ch};
+}
+
+fluid::FluidSettings fluid_settings(const RevolvingCfdSettings& s, const Scales& sc) {
+  fluid::FluidSettings fs;
+  fs.reynolds = sc.reynolds();
+  fs.dt = s.dt;
+  fs.beta = s.beta;
+  fs.cfl = s.cfl;
+  fs.max_subiterations = s.max_subiterations;
+  fs.residual_drop = s.residual_drop;
+  fs.residual_abs = 1e-12;
+  fs.krylov_dim = s.krylov_dim;
+  fs.coarse_levels = s.coarse_levels;
+  fs.extrapolate = s.extrapolate;
+  if (!s.failure_dir.empty()) fs.failure_dir = s.failure_dir;
+  return fs;
+}
+
+OversetFlowSettings overset_settings(const RevolvingCfdSettings& s) {
+  OversetFlowSettings os;
+  os.reassemble = !s.rotating_background;
+  os.implicit_coupling = s.implicit_coupling;
+  os.assembly.interpolation = s.interpolation;
+  os.assembly.overlap_layers = s.overlap_layers;
+  return os;
+}
+
+const RevolvingCfdSettings& checked(const RevolvingCfdSettings& s) {
+  if (!(s.dt > 0)) throw InputError(fmt::format("cfd: time step must be > 0 (found {})", s.dt));
+  if (!(s.dt_after >= 0)) throw InputError(fmt::format("cfd: later time step must be >= 0 (found {})", s.dt_after));
+  if (!(s.end_angle > 0)) throw InputError(fmt::format("cfd: end angle must be > 0 (found {})", s.end_angle));
+  return s;
 }
 
 }  // namespace
@@ -87,9 +115,9 @@ overset::BackgroundSettings revolving_background(const overset::Block& wing_grid
     // The core holds the wing grid at every position it takes (every 5 deg, one turn at most):
     // ahead of it for a fixed background, behind it for one that turns with the wing, where
     // the wake of the earlier positions stays.
-    const double swept = std::min(s.end_angle, 2 * M_PI);
+    const double swept = std::min(s.end_angle, 2 * std::numbers::pi);
     const double sense = s.rotating_background ? -1 : 1;
-    for (double a = 0; a < swept + 0.1; a += 5 * M_PI / 180) {
+    for (double a = 0; a < swept + 0.1; a += 5 * std::numbers::pi / 180) {
       overset::Block p = wing_grid;
       const Mat3 turn = rot_z(sense * std::min(a, swept));
       for (Vec3& x : p.x) x = pivot + turn * (x - pivot);
@@ -104,192 +132,157 @@ overset::BackgroundSettings revolving_background(const overset::Block& wing_grid
   return bg;
 }
 
-RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::RevolvingParams& kin, double rho,
-                                     double nu, const RevolvingCfdSettings& s, const RevolvingStepCallback& on_step,
-                                     const std::vector<quasisteady::Sample>& earlier,
-                                     const std::vector<ViscousShare>& earlier_viscous) {
-  using overset::FaceKind;
-  const auto t_start = std::chrono::steady_clock::now();
-  if (!(s.dt > 0)) throw InputError(fmt::format("cfd: time step must be > 0 (found {})", s.dt));
-  if (!(s.dt_after >= 0)) throw InputError(fmt::format("cfd: later time step must be >= 0 (found {})", s.dt_after));
-  if (!(s.end_angle > 0)) throw InputError(fmt::format("cfd: end angle must be > 0 (found {})", s.end_angle));
-  const Scales sc = revolving_scales(wing, kin, rho, nu);
-  const double c = sc.length;
-
-  // Grids (metres, global, wing at revolution angle 0).
-  const overset::WingGridGenerator gen(wing, s.grid.wing);
-  overset::Block wb = gen.generate();
-  overset::transform(wb, overset::revolving_wing_rotation(kin.aoa, 0), kin.pivot);
-  const overset::Block bg =
-      overset::make_background_grid(revolving_background(wb, kin.pivot, s, c, wing.R()));
-
-  fluid::FluidSettings fs;
-  fs.reynolds = sc.reynolds();
-  fs.dt = s.dt;
-  fs.beta = s.beta;
-  fs.cfl = s.cfl;
-  fs.max_subiterations = s.max_subiterations;
-  fs.residual_drop = s.residual_drop;
-  fs.residual_abs = 1e-12;
-  fs.krylov_dim = s.krylov_dim;
-  fs.coarse_levels = s.coarse_levels;
-  fs.extrapolate = s.extrapolate;
-  if (!s.output_dir.empty()) fs.failure_dir = s.output_dir;
-  OversetFlowSettings os;
-  os.reassemble = !s.rotating_background;
-  os.implicit_coupling = s.implicit_coupling;
-  os.assembly.interpolation = s.interpolation;
-  os.assembly.overlap_layers = s.overlap_layers;
-  OversetFlow flow(fs, os);
-  const int w = flow.add_block(to_fluid(wb, kin.pivot, c), "wing",
-                               {FaceKind::periodic, FaceKind::periodic, FaceKind::wall, FaceKind::overset,
-                                FaceKind::overset, FaceKind::overset});
-  flow.solver().set_periodic(w, 0);
-  fluid::BoundaryCondition wall;
-  wall.type = fluid::BcType::wall;
-  flow.solver().set_bc(w, fluid::jmin, wall);
-  const int b = flow.add_block(to_fluid(bg, kin.pivot, c), "background",
-                               {FaceKind::farfield, FaceKind::farfield, FaceKind::farfield, FaceKind::farfield,
-                                FaceKind::farfield, FaceKind::farfield});
-  const bool rotating = s.rotating_background;
-  flow.set_motion([&](double t, int block, const std::vector<Vec3>& ref, std::vector<Vec3>& cur) {
-    if (block != w && !rotating) return;
-    const Mat3 R = rot_z(model::revolving_angle(kin, t * sc.time()));
-    for (std::size_t n = 0; n < ref.size(); ++n) cur[n] = R * ref[n];
-  });
-  flow.initialise([](const Vec3&) { return fluid::State{0, 0, 0, 0}; });
-  if (!s.restart.empty()) {
-    flow.read_checkpoint(s.restart);
-    // Past the switch angle a restart goes on with the step that led to the checkpoint, as the
-    // straight run would (the loop below then grows it on to dt_after as before).
-    const double last = flow.solver().last_time_step();
-    const double angle = model::revolving_angle(kin, flow.solver().time() * sc.time());
-    if (s.dt_after > 0 && last > 0 && angle >= s.dt_after_angle - 1e-12) flow.solver().set_time_step(last);
-  }
-
-  RevolvingCfdResult res;
-  res.wing_cells = flow.solver().block(w).interior_cells();
-  res.background_cells = flow.solver().block(b).interior_cells();
+RevolvingWingCfd::RevolvingWingCfd(const model::Planform& wing, const model::RevolvingParams& kin, double rho,
+                                   double nu, const RevolvingCfdSettings& s,
+                                   const std::vector<RevolvingSample>& earlier)
+    : start_(std::chrono::steady_clock::now()),
+      kin_(kin),
+      s_(checked(s)),
+      scales_(revolving_scales(wing, kin, rho, nu)),
+      rho_(rho),
+      R_(wing.R()),
+      S2_(wing.S2()),
+      S3_(wing.S3()),
+      flow_(fluid_settings(s, scales_), overset_settings(s)) {
+  build_grids(wing);
+  flow_.initialise([](const Vec3&) { return fluid::State{0, 0, 0, 0}; });
+  if (!s_.restart.empty()) restart(earlier);
+  history_.push_back(sample(0, 0.0));
   log::info("cfd: revolving wing, Re = {:.0f}, AoA {:.1f} deg; wing grid {} cells, background {} cells ({}); "
             "dt = {} c_m/U_ref, up to {} sub-iterations per step",
-            fs.reynolds, kin.aoa * 180 / M_PI, res.wing_cells, res.background_cells,
-            rotating ? (s.swept_core ? "turning with the wing, core holding the swept region" : "turning with the wing")
-                     : "fixed, assembly every step", s.dt, s.max_subiterations);
-  log::info("cfd: overset assembly: {}", flow.assembly().report.summary());
+            scales_.reynolds(), kin_.aoa * 180 / std::numbers::pi, solver().block(wing_block_).interior_cells(),
+            solver().block(background_block_).interior_cells(),
+            s_.rotating_background
+                ? (s_.swept_core ? "turning with the wing, core holding the swept region" : "turning with the wing")
+                : "fixed, assembly every step",
+            s_.dt, s_.max_subiterations);
+  log::info("cfd: overset assembly: {}", flow_.assembly().report.summary());
+}
 
-  const double omega = kin.omega;
-  const double S2 = wing.S2(), S3 = wing.S3();
-  ViscousShare viscous;  // of the last sample()
-  auto sample = [&]() {
-    quasisteady::Sample q;
-    q.t = flow.solver().time() * sc.time();
-    q.revolution_angle = model::revolving_angle(kin, q.t);
-    const fluid::WallLoads L =
-        fluid::wall_loads(flow.solver(), Vec3::Zero(), [&](int blk, fluid::BlockFace) { return blk == w; });
-    q.force = L.force() * sc.force();
-    q.torque_base = L.moment() * sc.moment();
-    q.vertical_force = q.force.z();
-    q.axis_torque = -q.torque_base.z();
-    q.power_aero = L.power() * sc.power();
-    q.cv = 2 * q.vertical_force / (rho * omega * omega * S2);
-    q.ch = 2 * q.axis_torque / (rho * omega * omega * S3);
-    viscous.cv = 2 * L.force_viscous.z() * sc.force() / (rho * omega * omega * S2);
-    viscous.ch = 2 * -L.moment_viscous.z() * sc.moment() / (rho * omega * omega * S3);
-    return q;
-  };
-  for (std::size_t n = 0; n < earlier.size(); ++n)
-    if (earlier[n].t < flow.solver().time() * sc.time() - 1e-12 * sc.time()) {
-      res.series.samples.push_back(earlier[n]);
-      res.viscous.push_back(n < earlier_viscous.size() ? earlier_viscous[n] : ViscousShare{});
-      res.subiterations.push_back(0);
-      res.residual.push_back(0);
-    }
-  res.series.samples.push_back(sample());
-  res.viscous.push_back(viscous);
-  res.subiterations.push_back(0);
-  res.residual.push_back(0);
-  if (on_step) on_step(res.series.samples.back(), viscous, flow.solver().step_count(), 0, 0.0);
+// The O-H wing grid at revolution angle 0 in its background, both in the solver's units about
+// the pivot; the wing grid (and a rotating background) turn with Eq. 2.1.
+void RevolvingWingCfd::build_grids(const model::Planform& wing) {
+  using overset::FaceKind;
+  const double c = scales_.length;
+  const overset::WingGridGenerator gen(wing, s_.grid.wing);
+  overset::Block wb = gen.generate();
+  overset::transform(wb, overset::revolving_wing_rotation(kin_.aoa, 0), kin_.pivot);
+  const overset::Block bg = overset::make_background_grid(revolving_background(wb, kin_.pivot, s_, c, wing.R()));
+  wing_block_ = flow_.add_block(to_fluid(wb, kin_.pivot, c), "wing",
+                                {FaceKind::periodic, FaceKind::periodic, FaceKind::wall, FaceKind::overset,
+                                 FaceKind::overset, FaceKind::overset});
+  flow_.solver().set_periodic(wing_block_, 0);
+  fluid::BoundaryCondition wall;
+  wall.type = fluid::BcType::wall;
+  flow_.solver().set_bc(wing_block_, fluid::jmin, wall);
+  background_block_ = flow_.add_block(to_fluid(bg, kin_.pivot, c), "background",
+                                      {FaceKind::farfield, FaceKind::farfield, FaceKind::farfield,
+                                       FaceKind::farfield, FaceKind::farfield, FaceKind::farfield});
+  flow_.set_motion([this](double t, int block, const std::vector<Vec3>& ref, std::vector<Vec3>& cur) {
+    if (block != wing_block_ && !s_.rotating_background) return;
+    const Mat3 R = rot_z(model::revolving_angle(kin_, t * scales_.time()));
+    for (std::size_t n = 0; n < ref.size(); ++n) cur[n] = R * ref[n];
+  });
+}
 
-  std::optional<io::PvdWriter> pvd;
-  if (!s.output_dir.empty() && !s.flow_vtk_angles.empty()) {
-    std::filesystem::create_directories(std::filesystem::path(s.output_dir) / "flow");
-    pvd.emplace((std::filesystem::path(s.output_dir) / "flow.pvd").string());
-  }
-  std::map<std::string, io::PvdWriter> section_pvds;
-  std::size_t next_vtk = 0;
-  std::vector<double> vtk_angles = s.flow_vtk_angles;
-  std::sort(vtk_angles.begin(), vtk_angles.end());
-  while (next_vtk < vtk_angles.size() && vtk_angles[next_vtk] < res.series.samples.back().revolution_angle)
-    ++next_vtk;
+void RevolvingWingCfd::restart(const std::vector<RevolvingSample>& earlier) {
+  flow_.read_checkpoint(s_.restart);
+  // Past the switch angle a restart goes on with the step that led to the checkpoint, as the
+  // straight run would (grow_time_step then takes it on to dt_after as before).
+  const double last = solver().last_time_step();
+  const double t = solver().time() * scales_.time();
+  if (s_.dt_after > 0 && last > 0 && model::revolving_angle(kin_, t) >= s_.dt_after_angle - 1e-12)
+    flow_.solver().set_time_step(last);
+  for (const RevolvingSample& e : earlier)
+    if (e.loads.t < t - 1e-12 * scales_.time()) history_.push_back(e);
+}
 
-  while (res.series.samples.back().revolution_angle < s.end_angle - 1e-12) {
-    if (s.dt_after > 0 && res.series.samples.back().revolution_angle >= s.dt_after_angle - 1e-12) {
-      // At most doubling per step keeps the BDF2 step ratio below its stability limit.
-      const double now = flow.solver().settings().dt;
-      const double next = s.dt_after > now ? std::min(s.dt_after, 2 * now) : s.dt_after;
-      if (next != now) flow.solver().set_time_step(next);
-    }
-    const auto t_step = std::chrono::steady_clock::now();
-    const fluid::StepReport rep = flow.step();
-    res.step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count();
-    ++res.steps;
-    res.series.samples.push_back(sample());
-    res.viscous.push_back(viscous);
-    res.subiterations.push_back(rep.subiterations);
-    res.residual.push_back(rep.residual);
-    const double angle = res.series.samples.back().revolution_angle;
-    log::debug("cfd step {}: angle {:.2f} deg, {} sub-iterations, residual {:.3e} -> {:.3e}, C_v {:.3f}, C_h {:.3f}",
-               rep.step, angle * 180 / M_PI, rep.subiterations, rep.residual0, rep.residual,
-               res.series.samples.back().cv, res.series.samples.back().ch);
-    if (pvd && next_vtk < vtk_angles.size() && angle >= vtk_angles[next_vtk]) {
-      const std::string base = fmt::format("flow_{:04.0f}deg", angle * 180 / M_PI);
-      const std::string vtm = fluid::write_vtk(flow.solver(), (std::filesystem::path(s.output_dir) / "flow").string(), base);
-      pvd->add(res.series.samples.back().t, "flow/" + std::filesystem::path(vtm).filename().string());
-      pvd->write();
-      // Figs. 2.8-2.11: surface pressure, sections at 0.5 R and 0.8 R (span axis turned with the wing).
-      const Vec3 span = rot_z(angle) * (overset::revolving_wing_rotation(kin.aoa, 0) * Vec3::UnitX());
-      const auto files = write_wing_sections(flow.solver(), w, Vec3::Zero(), span, wing.R() / c, {0.5, 0.8},
-                                             (std::filesystem::path(s.output_dir) / "flow").string(), base);
-      // One time series per kind (surface.pvd, section_0.5R.pvd, ...) next to flow.pvd.
-      for (const std::string& f : files) {
-        const std::string kind = f.substr(base.size() + 1, f.size() - base.size() - 5);
-        auto it = section_pvds.find(kind);
-        if (it == section_pvds.end())
-          it = section_pvds.emplace(kind, io::PvdWriter((std::filesystem::path(s.output_dir) / (kind + ".pvd")).string()))
-                   .first;
-        it->second.add(res.series.samples.back().t, "flow/" + f);
-        it->second.write();
-      }
-      while (next_vtk < vtk_angles.size() && vtk_angles[next_vtk] <= angle) ++next_vtk;
-    }
-    if (!s.output_dir.empty() && s.checkpoint_steps > 0 && res.steps % s.checkpoint_steps == 0)
-      flow.solver().write_checkpoint((std::filesystem::path(s.output_dir) / "checkpoint.chk").string());
-    if (on_step) on_step(res.series.samples.back(), viscous, rep.step, rep.subiterations, rep.residual);
-    if (s.stop && s.stop->load()) {
-      res.stopped = true;
-      break;
-    }
-  }
-  if (!s.output_dir.empty())
-    flow.solver().write_checkpoint((std::filesystem::path(s.output_dir) / "checkpoint.chk").string());
+bool RevolvingWingCfd::finished() const { return angle() >= s_.end_angle - 1e-12; }
 
-  // A phase is averaged only where the series covers all of it (a stopped run may not).
-  const double first = res.series.samples.front().revolution_angle;
-  const double reached = res.series.samples.back().revolution_angle + 1e-12;
-  if (first <= 1e-12 && reached >= M_PI) {
-    res.unsteady = quasisteady::phase_average(res.series, 0, M_PI);
-    res.unsteady_viscous = viscous_average(res.series, res.viscous, 0, M_PI);
+void RevolvingWingCfd::step() {
+  grow_time_step();
+  const auto t0 = std::chrono::steady_clock::now();
+  const fluid::StepReport rep = flow_.step();
+  step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++steps_;
+  history_.push_back(sample(rep.subiterations, rep.residual));
+  log::debug("cfd step {}: angle {:.2f} deg, {} sub-iterations, residual {:.3e} -> {:.3e}, C_v {:.3f}, C_h {:.3f}",
+             rep.step, angle() * 180 / std::numbers::pi, rep.subiterations, rep.residual0, rep.residual,
+             latest().loads.cv, latest().loads.ch);
+}
+
+// From dt_after_angle on the step grows to dt_after, at most doubling per step: that keeps the
+// BDF2 step ratio below its stability limit.
+void RevolvingWingCfd::grow_time_step() {
+  if (!(s_.dt_after > 0) || angle() < s_.dt_after_angle - 1e-12) return;
+  const double now = solver().settings().dt;
+  const double next = s_.dt_after > now ? std::min(s_.dt_after, 2 * now) : s_.dt_after;
+  if (next != now) flow_.solver().set_time_step(next);
+}
+
+RevolvingSample RevolvingWingCfd::sample(int subiterations, double residual) const {
+  const Scales& sc = scales_;
+  const double omega = kin_.omega;
+  const int w = wing_block_;
+  RevolvingSample out;
+  ForceSample& q = out.loads;
+  q.t = solver().time() * sc.time();
+  q.revolution_angle = model::revolving_angle(kin_, q.t);
+  const fluid::WallLoads L =
+      fluid::wall_loads(solver(), Vec3::Zero(), [&](int blk, fluid::BlockFace) { return blk == w; });
+  q.force = L.force() * sc.force();
+  q.torque_base = L.moment() * sc.moment();
+  q.vertical_force = q.force.z();
+  q.axis_torque = -q.torque_base.z();
+  q.power_aero = L.power() * sc.power();
+  q.cv = 2 * q.vertical_force / (rho_ * omega * omega * S2_);
+  q.ch = 2 * q.axis_torque / (rho_ * omega * omega * S3_);
+  out.viscous.cv = 2 * L.force_viscous.z() * sc.force() / (rho_ * omega * omega * S2_);
+  out.viscous.ch = 2 * -L.moment_viscous.z() * sc.moment() / (rho_ * omega * omega * S3_);
+  out.subiterations = subiterations;
+  out.residual = residual;
+  return out;
+}
+
+double RevolvingWingCfd::wall_seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+RevolvingAverages phase_averages(const std::vector<RevolvingSample>& history) {
+  constexpr double pi = std::numbers::pi;
+  RevolvingAverages a;
+  TimeSeries series;
+  for (const RevolvingSample& h : history) series.samples.push_back(h.loads);
+  const double first = series.samples.front().revolution_angle;
+  const double reached = series.samples.back().revolution_angle + 1e-12;
+  if (first <= 1e-12 && reached >= pi) {
+    a.unsteady = phase_average(series, 0, pi);
+    a.unsteady_viscous = viscous_average(history, 0, pi);
   }
-  if (first <= 4 * M_PI && reached >= 6 * M_PI) {
-    res.steady = quasisteady::phase_average(res.series, 4 * M_PI, 6 * M_PI);
-    res.steady_viscous = viscous_average(res.series, res.viscous, 4 * M_PI, 6 * M_PI);
+  if (first <= 4 * pi && reached >= 6 * pi) {
+    a.steady = phase_average(series, 4 * pi, 6 * pi);
+    a.steady_viscous = viscous_average(history, 4 * pi, 6 * pi);
   }
-  res.assemblies = flow.timings().assemblies;
-  res.assembly_seconds = flow.timings().assembly_seconds;
-  res.orphans = flow.assembly().report.total_orphans;
-  res.assembly_summary = flow.assembly().report.summary();
-  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  return res;
+  return a;
+}
+
+RevolvingRunCost run_cost(const RevolvingWingCfd& sim) {
+  RevolvingRunCost c;
+  c.steps = sim.steps();
+  double subit = 0;
+  const auto& h = sim.history();
+  for (std::size_t n = h.size() - std::size_t(sim.steps()); n < h.size(); ++n) subit += h[n].subiterations;
+  c.subiterations_per_step = c.steps ? subit / c.steps : 0.0;
+  c.wall_seconds = sim.wall_seconds();
+  c.wall_seconds_per_step = c.steps ? sim.step_seconds() / c.steps : 0.0;
+  const RevolvingCfdSettings& s = sim.settings();
+  const double final_dt = s.dt_after > 0 ? s.dt_after : s.dt;
+  c.steps_per_revolution = 2 * std::numbers::pi / (sim.kinematics().omega * final_dt * sim.scales().time());
+  c.wall_seconds_per_revolution = c.wall_seconds_per_step * c.steps_per_revolution;
+  c.assemblies = sim.flow().timings().assemblies;
+  c.assembly_seconds = sim.flow().timings().assembly_seconds;
+  c.orphans = sim.flow().assembly().report.total_orphans;
+  return c;
 }
 
 }  // namespace flexfly::cfd

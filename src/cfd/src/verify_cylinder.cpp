@@ -1,6 +1,6 @@
 // Slow check: the circular cylinder at Re = 100 on an O-grid embedded in a Cartesian background
 // (overset, fortified coupling) against the same O-grid resolution as one large single block
-// reaching the far field (docs/fluid.md check 6b). Issue 7: St and mean Cd within 3% of the
+// reaching the far field (docs/fluid.md check 6b). Accepted: St and mean Cd within 3% of the
 // single-block result. Both runs: same time step, solver, trigger of the asymmetry (the
 // cylinder spins for t < 3) and measurement window; St from the upward zero crossings of
 // C_l - mean, Cd averaged over whole periods.
@@ -11,6 +11,7 @@
 #include "flexfly/cfd/overset_flow.hpp"
 #include "flexfly/cfd/verify.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/fluid/cylinder_case.hpp"
 #include "flexfly/fluid/forces.hpp"
 #include "flexfly/fluid/grid.hpp"
 #include "flexfly/overset/background_grid.hpp"
@@ -24,30 +25,6 @@ struct Shedding {
   double subit = 0, wall = 0;
   std::size_t cells = 0;
 };
-
-fluid::FluidSettings cylinder_settings() {
-  fluid::FluidSettings s;
-  s.reynolds = 100;
-  s.dt = 0.1;
-  s.beta = 5.0;
-  s.cfl = 1e3;
-  s.max_subiterations = 40;
-  s.krylov_dim = 30;
-  s.residual_drop = 1e-3;
-  s.residual_abs = 0;
-  s.freestream_velocity = Vec3(1, 0, 0);
-  return s;
-}
-
-fluid::BoundaryCondition spinning_then_still_wall() {
-  fluid::BoundaryCondition wall;
-  wall.type = fluid::BcType::wall;
-  wall.wall_velocity = [](const Vec3& x, double t) {
-    if (t >= 3) return Vec3(0, 0, 0);
-    return Vec3(Vec3(0, 0, 1).cross(Vec3(x.x(), x.y(), 0)));  // surface speed 0.5
-  };
-  return wall;
-}
 
 // Steps `solver` to t_end, measuring on the wall faces of `block` after t_meas.
 Shedding shed(fluid::FluidSolver& solver, const std::function<fluid::StepReport()>& step, int block, double span,
@@ -68,23 +45,12 @@ Shedding shed(fluid::FluidSolver& solver, const std::function<fluid::StepReport(
     if (steps % 200 == 0) log::info("overset cylinder: t = {:.1f}", solver.time());
   }
   r.subit /= steps;
-  double clm = 0;
-  for (double c : cl) clm += c / double(cl.size());
-  std::vector<double> up;
-  for (std::size_t m = 1; m < cl.size(); ++m)
-    if (cl[m - 1] - clm < 0 && cl[m] - clm >= 0)
-      up.push_back(ts[m - 1] + (ts[m] - ts[m - 1]) * (clm - cl[m - 1]) / (cl[m] - cl[m - 1]));
-  if (up.size() >= 3) {
-    r.periods = int(up.size()) - 1;
-    r.st = r.periods / (up.back() - up.front());
-    int n = 0;
-    for (std::size_t m = 0; m < ts.size(); ++m)
-      if (ts[m] > up.front() && ts[m] <= up.back()) {
-        r.cd += cd[m];
-        r.cl_amp = std::max(r.cl_amp, std::abs(cl[m] - clm));
-        ++n;
-      }
-    r.cd /= n;
+  const fluid::SheddingHistory h = fluid::shedding_history(ts, cl, cd);
+  if (h.up.size() >= 3) {
+    r.periods = int(h.up.size()) - 1;
+    r.st = r.periods / (h.up.back() - h.up.front());
+    r.cd = h.cd_mean;
+    r.cl_amp = h.cl_amplitude;
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& b : solver.blocks()) r.cells += b.interior_cells();
@@ -99,25 +65,21 @@ std::vector<CheckResult> verify_overset_cylinder(const SuiteOptions& opt) {
   const double dr_wall = 0.008, t_meas = 100, t_end = opt.full ? 250 : 160;
   // Single block reaching the far field (r = 25 D), one cell across the span.
   const double span1 = 0.1;
-  fluid::FluidSolver single(cylinder_settings());
-  single.add_block(fluid::cylinder_ogrid(ni, nj_single, 1, 25, dr_wall, span1), "cylinder");
-  single.set_periodic(0, 0);
-  single.set_periodic(0, 2);
-  single.set_bc(0, fluid::jmin, spinning_then_still_wall());
-  single.initialise([](const Vec3&) { return fluid::State{0, 1, 0, 0}; });
+  fluid::FluidSolver single = fluid::cylinder_solver(
+      fluid::cylinder_shedding_settings(), fluid::cylinder_ogrid(ni, nj_single, 1, 25, dr_wall, span1), true);
   const Shedding s1 = shed(single, [&] { return single.step(); }, 0, span1, t_meas, t_end);
 
   // O-grid to r = 4 D inside a Cartesian background (uniform 0.25 D core around the cylinder and
   // its near wake, about the O-grid's outer cell size; stretched by 1.2 to 25 D), two cells
   // across the span in both (the donor search works among cell centres).
   const double h = 0.25, span = 2 * h;
-  OversetFlow flow(cylinder_settings());
+  OversetFlow flow(fluid::cylinder_shedding_settings());
   const int cyl = flow.add_block(fluid::cylinder_ogrid(ni, nj_inner, 2, 4.0, dr_wall, span), "cylinder",
                                  {FaceKind::periodic, FaceKind::periodic, FaceKind::wall, FaceKind::overset,
                                   FaceKind::farfield, FaceKind::farfield});
   flow.solver().set_periodic(cyl, 0);
   flow.solver().set_periodic(cyl, 2);
-  flow.solver().set_bc(cyl, fluid::jmin, spinning_then_still_wall());
+  flow.solver().set_bc(cyl, fluid::jmin, fluid::cylinder_wall(true));
   const std::vector<double> xs = overset::stretched_axis(-5, 12, h, 1.2, 25),
                             ys = overset::stretched_axis(-5, 5, h, 1.2, 25);
   fluid::NodeBox bg;
@@ -142,7 +104,7 @@ std::vector<CheckResult> verify_overset_cylinder(const SuiteOptions& opt) {
       opt.full ? "" : "quick: ", t_meas, t_end, ni, nj_single, s1.cells, s1.st, s1.cd, s1.cl_amp, s1.periods, s1.subit,
       s1.wall, ni, nj_inner, bg.ni, bg.nj, s2.cells, flow.assembly().report.total_orphans, s2.st, s2.cd, s2.cl_amp,
       s2.periods, s2.subit, s2.wall);
-  const std::string src = "issue 7: overset within 3% of the single-block O-grid (same resolution at the wall)";
+  const std::string src = "the same case on a single O-grid to the far field (same resolution at the wall)";
   return {check_rel("overset.flow.cylinder_re100.strouhal_vs_single_block", s2.st, s1.st, 0.03, src, note),
           check_rel("overset.flow.cylinder_re100.mean_cd_vs_single_block", s2.cd, s1.cd, 0.03, src, note)};
 }

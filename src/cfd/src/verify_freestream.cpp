@@ -69,7 +69,7 @@ std::vector<CheckResult> verify_overset_freestream(const SuiteOptions& opt) {
       opt.full ? "" : "quick: ", nb, ni, steps, fs.dt, tm.assemblies, tm.assembly_seconds, computed, fringe, holes,
       flow.max_fringe_defect(), wall);
   return {check_max("overset.flow.freestream_moving_blocks.max_deviation", dev, 1e-6,
-                    "exact: a uniform stream solves the equations; issue 7 bound 1e-6", note)};
+                    "exact: a uniform stream solves the equations", note)};
 }
 
 }  // namespace flexfly::cfd

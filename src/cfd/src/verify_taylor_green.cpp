@@ -4,8 +4,8 @@
 //  - Coincident block (same cells, nodes on the background's nodes): trilinear interpolation is
 //    exact injection there, so the overset solution must reproduce the single grid's error (the
 //    check of the coupling machinery: hole cutting, fringe, fortified forcing).
-//  - Block of 0.8 h cells turned by 30 deg: issue 7 asks that it match the single grid "within
-//    the discretisation error": its L2 error against the exact solution at most twice the single
+//  - Block of 0.8 h cells turned by 30 deg: it must match the single grid "within the
+//    discretisation error": its L2 error against the exact solution at most twice the single
 //    grid's (the difference of the two no larger than the single grid's own error), and its own
 //    convergence at second order. The rows use tri-quadratic donor stencils: with trilinear ones
 //    (reported in the note) the interpolation error on the fringe, O(h^2), exceeds the error of
@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "flexfly/cfd/overset_flow.hpp"
 #include "flexfly/cfd/verify.hpp"
@@ -40,7 +41,7 @@ enum class Overlap { none, coincident, rotated };
 
 TgRun run(int n, Overlap overlap, double re, double t_end, const overset::OversetSettings& os = {}) {
   using overset::FaceKind;
-  const double L = 2 * M_PI, h = L / n;
+  const double L = 2 * std::numbers::pi, h = L / n;
   fluid::FluidSettings fs;
   fs.reynolds = re;
   fs.dt = t_end / std::ceil(t_end / (0.5 * h));
@@ -63,8 +64,8 @@ TgRun run(int n, Overlap overlap, double re, double t_end, const overset::Overse
     const bool rot = overlap == Overlap::rotated;
     const int m = rot ? int(std::lround(0.4 * L / (0.8 * h))) : n / 2;
     const double a = rot ? 0.2 * L : 0.25 * L;
-    const Mat3 R = rot_z(rot ? M_PI / 6 : 0.0);
-    const Vec3 c(M_PI, M_PI, 0);
+    const Mat3 R = rot_z(rot ? std::numbers::pi / 6 : 0.0);
+    const Vec3 c(std::numbers::pi, std::numbers::pi, 0);
     fluid::NodeBox g = fluid::cartesian_grid(m, m, 2, Vec3(-a, -a, 0), Vec3(a, a, 2 * h));
     for (Vec3& x : g.x) x = c + R * Vec3(x.x(), x.y(), 0) + Vec3(0, 0, x.z());
     const int b = flow.add_block(g, "rotated", {FaceKind::overset, FaceKind::overset, FaceKind::overset,
@@ -117,7 +118,7 @@ std::vector<CheckResult> verify_overset_taylor_green(const SuiteOptions& opt) {
       "(ratio {:.2f}), RMS interpolation error {:.2e}; sub-iterations per step single {:.1f}, overset {:.1f}; {:.1f} s",
       opt.full ? "" : "quick: ", re, t_end, n1, n2, s1.err, s2.err, c1.err, o1.err, o2.err, o2.fringe, o2.holes, o2.defect, o1.interp, o2.interp,
       l2.err, l2.err / s2.err, l2.interp, s2.subit, o2.subit, wall);
-  const std::string src = "exact solution, Taylor & Green 1937; issue 7: overset matches the single grid";
+  const std::string src = "exact solution, Taylor & Green 1937; overset against the single grid";
   return {check_rel("overset.flow.taylor_green.coincident_block_error_vs_single_grid", c1.err / s1.err, 1.0, 0.01,
                     src + " (exact injection on coincident nodes)", note),
           check_max("overset.flow.taylor_green.rotated_block_error_ratio_to_single_grid", ratio, 2.0, src, note),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "case_model.hpp"
 #include "case_schema.hpp"
@@ -36,11 +37,11 @@ DerivedQuantities derived_quantities(const io::Case& c) {
       hi = std::max(hi, phi);
     }
     d.U_ref = 2 * (hi - lo) * R * w.frequency;
-    d.k = M_PI * w.frequency * c_m / d.U_ref;
+    d.k = std::numbers::pi * w.frequency * c_m / d.U_ref;
   } else {
     const double f = c.real("flapping.frequency");
-    d.U_ref = 2 * c.real("flapping.amplitude") * M_PI / 180 * R * f;
-    d.k = M_PI * f * c_m / d.U_ref;
+    d.U_ref = 2 * c.real("flapping.amplitude") * std::numbers::pi / 180 * R * f;
+    d.k = std::numbers::pi * f * c_m / d.U_ref;
   }
   d.Re = d.U_ref * c_m / nu;
   return d;

@@ -2,19 +2,21 @@
 #include "flexfly/core/paths.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/capture/morphing_wing.hpp"
+#include "flexfly/core/units.hpp"
 #include "flexfly/io/csv.hpp"
 #include "flexfly/model/flusi_kinematics.hpp"
 #include "flexfly/model/fourier_outline.hpp"
 #include "flexfly/model/planform_builders.hpp"
+#include "flexfly/quasisteady/coefficients.hpp"
 
 namespace flexfly::cli {
 namespace {
-constexpr double deg = M_PI / 180;
 
 std::string outline_data(const io::Case& c) {
   const std::string p = c.path_of("wing.outline_data");
@@ -94,7 +96,7 @@ model::KinematicsParams case_kinematics(const io::Case& c, double aoa_deg) {
     model::RevolvingParams r;
     r.omega = c.real("revolving.omega");
     r.t_accel = c.real("revolving.t_accel");
-    r.aoa = aoa_deg * deg;
+    r.aoa = aoa_deg * kDeg;
     r.revolutions = c.real("revolving.revolutions");
     return r;
   }
@@ -111,13 +113,13 @@ model::KinematicsParams case_kinematics(const io::Case& c, double aoa_deg) {
     p.alpha = series(w.feathering);
     return p;
   }
-  const double f = c.real("flapping.frequency"), beta = c.real("flapping.stroke_plane") * deg;
+  const double f = c.real("flapping.frequency"), beta = c.real("flapping.stroke_plane") * kDeg;
   const auto side = c.string("flapping.side") == "left" ? model::WingSide::left
                                                         : model::WingSide::right;
   if (type == "flapping") {
     model::FlappingParams p = model::harmonic_flapping(
-        f, c.real("flapping.amplitude") * deg, beta, c.real("flapping.alpha_mid") * deg,
-        c.real("flapping.alpha_amp") * deg);
+        f, c.real("flapping.amplitude") * kDeg, beta, c.real("flapping.alpha_mid") * kDeg,
+        c.real("flapping.alpha_amp") * kDeg);
     const std::string file = c.path_of("flapping.kinematics_file");
     if (!file.empty()) {
       const model::FlusiKinematics k = model::read_flusi_kinematics(file);
@@ -136,9 +138,9 @@ model::KinematicsParams case_kinematics(const io::Case& c, double aoa_deg) {
   p.stroke_plane = beta;
   p.side = side;
   p.phase = t.values("phase");
-  for (double v : t.values("phi_deg")) p.phi.push_back(v * deg);
-  for (double v : t.values("theta_deg")) p.theta.push_back(v * deg);
-  for (double v : t.values("alpha_deg")) p.alpha.push_back(v * deg);
+  for (double v : t.values("phi_deg")) p.phi.push_back(v * kDeg);
+  for (double v : t.values("theta_deg")) p.theta.push_back(v * kDeg);
+  for (double v : t.values("alpha_deg")) p.alpha.push_back(v * kDeg);
   return p;
 }
 
@@ -153,6 +155,17 @@ double case_end_time(const io::Case& c, const model::Kinematics& k) {
     c.fail("time.dt", fmt::format("a time step of at most a quarter of the run ({:g} s)", end),
            fmt::format("{:g} s", dt));
   return end;
+}
+
+quasisteady::QuasiSteadyParams case_quasisteady_params(const io::Case& c) {
+  quasisteady::QuasiSteadyParams p;
+  p.fit = quasisteady::parse_fit(c.string("quasisteady.fit"));
+  p.density = c.real("air.rho");
+  p.strips = static_cast<int>(c.integer("quasisteady.blades"));
+  p.rotational = c.boolean("quasisteady.rotational");
+  p.added_mass = c.boolean("quasisteady.added_mass");
+  p.rotational_coefficient = c.real("quasisteady.rotational_coefficient");
+  return p;
 }
 
 }  // namespace flexfly::cli

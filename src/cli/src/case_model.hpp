@@ -9,6 +9,7 @@
 #include "flexfly/model/body.hpp"
 #include "flexfly/model/kinematics.hpp"
 #include "flexfly/model/planform.hpp"
+#include "flexfly/quasisteady/blade_element.hpp"
 
 namespace flexfly::cli {
 
@@ -16,6 +17,9 @@ model::Planform case_planform(const io::Case& c);
 model::BodyModel case_body(const io::Case& c);
 // Kinematics of the case; for a revolving case, at the angle of attack `aoa_deg` of the sweep.
 model::KinematicsParams case_kinematics(const io::Case& c, double aoa_deg);
+// The blade-element model's parameters ([quasisteady] and air.rho), for every case that flies
+// quasi-steady wings.
+quasisteady::QuasiSteadyParams case_quasisteady_params(const io::Case& c);
 // The morphing wing named by morphing.file.
 capture::MorphingWing case_morphing_wing(const io::Case& c);
 // End time of the run (s): time.end, or the kinematics' natural end.

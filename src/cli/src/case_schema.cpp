@@ -15,8 +15,8 @@ const char* const default_case_text =
 
 namespace {
 
-io::Schema build() {
-  io::Schema s;
+// One function per group of tables, in the order of cases/reference.toml.
+void add_run_air_and_wing_keys(io::Schema& s) {
   s.string("title", "", "Free text naming the case; written into the outputs.");
   s.string("aero", "quasi-steady",
            "Aerodynamic model: quasi-steady blade elements (seconds), or cfd: the fluid solver on "
@@ -63,7 +63,9 @@ io::Schema build() {
   s.integer("wing.mesh_span_intervals", 24, "-",
             "Spanwise elements of the triangulated mid-surface (VTK output, shell mesh).")
       .range(2, 1000);
+}
 
+void add_body_and_kinematics_keys(io::Schema& s) {
   s.section("body", "Hawkmoth body segments (Table 4.1 masses; lengths are assumed Manduca sexta "
                     "values, see docs/model.md).");
   s.real("body.head_mass", 107e-6, "kg", "Head mass (Table 4.1: 107 mg).").positive();
@@ -115,7 +117,9 @@ io::Schema build() {
       .one_of({"right", "left"});
   s.real("flapping.wingbeats", 3.0, "-", "Wingbeats simulated (flapping, tabulated and morphing).")
       .positive();
+}
 
+void add_recorded_kinematics_keys(io::Schema& s) {
   s.section("tabulated", "Tabulated stroke angles over one wingbeat (frequency and stroke plane "
                          "from [flapping]).");
   s.string("tabulated.file", "",
@@ -126,9 +130,9 @@ io::Schema build() {
   s.string("morphing.file", "",
            "Morphing-wing TOML written by `flexfly capture export` (format "
            "flexfly-morphing-wing); frequency and stroke plane come from it.");
+}
 
-  add_cfd_keys(s);
-
+void add_quasisteady_and_time_keys(io::Schema& s) {
   s.section("quasisteady", "Blade-element quasi-steady aerodynamics.");
   s.string("quasisteady.fit", "berman_wang2007",
            "Translational coefficients: berman_wang2007 (hawkmoth, Berman & Wang 2007: "
@@ -148,6 +152,15 @@ io::Schema build() {
          "End time; 0 = the kinematics' natural end (revolving: T_accel + revolutions; "
          "flapping: wingbeats).")
       .at_least(0);
+}
+
+io::Schema build() {
+  io::Schema s;
+  add_run_air_and_wing_keys(s);
+  add_body_and_kinematics_keys(s);
+  add_recorded_kinematics_keys(s);
+  add_cfd_keys(s);
+  add_quasisteady_and_time_keys(s);
   add_freeflight_keys(s);
   return s;
 }

@@ -2,7 +2,10 @@
 
 namespace flexfly::cli {
 
-void add_cfd_keys(io::Schema& s) {
+namespace {
+
+// The grids: their level, the background and the wing section.
+void add_cfd_grid_keys(io::Schema& s) {
   s.section("cfd", "The fluid solver on overset grids (aero = \"cfd\"; thesis 2.2.3): the rigid revolving "
                    "wing of chapter 2 (kinematics.type = revolving). Non-dimensional units: length c_m, "
                    "velocity U_ref = Omega R, time c_m/U_ref.");
@@ -31,6 +34,10 @@ void add_cfd_keys(io::Schema& s) {
          "Thickness of the wing's sections (a flat plate with semicircular edges of half this "
          "radius; thesis: not given). The wall-normal spacing does not change with it.")
       .range(0.002, 0.1);
+}
+
+// Time stepping, the pseudo-time solver, the overset coupling, output and restart.
+void add_cfd_solver_keys(io::Schema& s) {
   s.real("cfd.dt", 0.05, "c_m/U_ref", "Physical time step (dual time stepping, BDF2).").positive();
   s.real("cfd.dt_after", 0.0, "c_m/U_ref",
          "> 0: the time step from revolution angle cfd.dt_after_angle on, reached by steps that at "
@@ -89,6 +96,13 @@ void add_cfd_keys(io::Schema& s) {
             "Write checkpoint.chk every this many steps (and at the end); 0: at the end only.")
       .at_least(0);
   s.string("cfd.restart", "", "Checkpoint to continue from (checkpoint.chk of an earlier run); empty: from rest.");
+}
+
+}  // namespace
+
+void add_cfd_keys(io::Schema& s) {
+  add_cfd_grid_keys(s);
+  add_cfd_solver_keys(s);
 }
 
 }  // namespace flexfly::cli

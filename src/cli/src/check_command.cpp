@@ -1,6 +1,7 @@
 #include "check_command.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <filesystem>
@@ -33,7 +34,7 @@ void write_kinematics_csv(const std::string& path, const model::Kinematics& k, d
     const Pose p = k.pose(t);
     const model::StrokeAngles a = k.angles(t);
     const Vec3 span = p.rotation.col(0);
-    constexpr double r2d = 180 / M_PI;
+    constexpr double r2d = 180 / std::numbers::pi;
     w.row({t, k.revolution_angle(t) * r2d, a.phi.q * r2d, a.theta.q * r2d, a.alpha.q * r2d,
            p.omega.x(), p.omega.y(), p.omega.z(), p.alpha.x(), p.alpha.y(), p.alpha.z(), span.x(),
            span.y(), span.z()});

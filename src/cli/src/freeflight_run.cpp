@@ -1,6 +1,7 @@
 #include "freeflight_run.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <filesystem>
@@ -11,14 +12,13 @@
 #include "case_loading.hpp"
 #include "case_model.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/core/units.hpp"
 #include "flexfly/quasisteady/blade_element.hpp"
 #include "flexfly/quasisteady/coefficients.hpp"
 
 namespace flexfly::cli {
 
-namespace {
-constexpr double deg = M_PI / 180;
-}
+
 
 bool is_free_flight_case(const io::Case& c) { return c.boolean("freeflight.enabled"); }
 
@@ -31,12 +31,7 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   p.kinematics = std::get<model::FlappingParams>(k);
   if (c.string("aero") != "quasi-steady")
     c.fail("aero", "\"quasi-steady\" for a free-flight case", "\"" + c.string("aero") + "\"");
-  p.aero.fit = quasisteady::parse_fit(c.string("quasisteady.fit"));
-  p.aero.density = c.real("air.rho");
-  p.aero.strips = static_cast<int>(c.integer("quasisteady.blades"));
-  p.aero.rotational = c.boolean("quasisteady.rotational");
-  p.aero.added_mass = c.boolean("quasisteady.added_mass");
-  p.aero.rotational_coefficient = c.real("quasisteady.rotational_coefficient");
+  p.aero = case_quasisteady_params(c);
   p.wing_mass = c.real("wing.mass");
   if (!(p.wing_mass > 0)) c.fail("wing.mass", "a wing mass > 0 kg for free flight", fmt::format("{}", p.wing_mass));
 
@@ -58,8 +53,8 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   b.joint_radius = c.real("freeflight.joint_radius");
   b.E_j0 = c.real("freeflight.E_j0");
   b.E_j2 = c.real("freeflight.E_j2");
-  b.thoracic_angle = c.real("freeflight.thoracic_angle") * deg;
-  b.abdominal_flexion = c.real("freeflight.abdominal_flexion") * deg;
+  b.thoracic_angle = c.real("freeflight.thoracic_angle") * kDeg;
+  b.abdominal_flexion = c.real("freeflight.abdominal_flexion") * kDeg;
 
   p.wingbeats = static_cast<int>(c.integer("freeflight.wingbeats"));
   p.tethered_wingbeats = static_cast<int>(c.integer("freeflight.tethered_wingbeats"));
@@ -74,7 +69,7 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   p.controller = c.boolean("freeflight.controller");
   p.target_dx = c.real("freeflight.target_x");
   p.target_dz = c.real("freeflight.target_z");
-  p.target_pitch = c.real("freeflight.target_pitch") * deg;
+  p.target_pitch = c.real("freeflight.target_pitch") * kDeg;
 
   beam::PdGains g;  // rows: positional, feathering, stroke plane, frequency; cols: X, Z, pitch
   g.kp(0, 2) = c.real("freeflight.kp_pitch");
@@ -89,23 +84,22 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   g.kd(3, 1) = c.real("freeflight.kd_z");
   g.ki(3, 1) = c.real("freeflight.ki_z");
   p.gains = g;
-  p.limits = Eigen::Vector4d(c.real("freeflight.limit_positional") * deg,
-                             c.real("freeflight.limit_feathering") * deg,
-                             c.real("freeflight.limit_stroke_plane") * deg,
+  p.limits = Eigen::Vector4d(c.real("freeflight.limit_positional") * kDeg,
+                             c.real("freeflight.limit_feathering") * kDeg,
+                             c.real("freeflight.limit_stroke_plane") * kDeg,
                              c.real("freeflight.limit_frequency"));
   return p;
 }
 
 int run_free_flight_case(const io::Case& c, const std::string& file, const std::string& output) {
   // Everything that can be checked is checked before anything is computed or written.
-  coupling::FreeFlightParams p = free_flight_params(c);
+  const coupling::FreeFlightParams p = free_flight_params(c);
   const model::Planform wing = case_planform(c);
   const std::string dir = output_folder(c, file, output);
   std::filesystem::create_directories(dir);
   std::ofstream(std::filesystem::path(dir) / "case.resolved.toml") << c.resolved_toml();
   log::info("run {}: {} (free flight) into {}", c.file(), c.string("title"), dir);
-  p.output_dir = dir;
-  const coupling::FreeFlightResult r = coupling::run_free_flight(p, wing);
+  const coupling::FreeFlightResult r = coupling::run_free_flight(p, wing, dir);
 
   double pitch_dev = 0, com_dev = 0;
   for (const auto& b : r.beats)
@@ -117,8 +111,8 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
       "  largest deviation of the cycle-averaged thoracic angle from the start: {:.2f} deg\n"
       "  last wingbeat: mean thoracic angle {:.2f} deg, f {:.3f} Hz, stroke plane {:.2f} deg\n"
       "  largest CoM excursion: {:.3f} body lengths ({:.1f} mm body)\n",
-      r.beats.size(), p.tethered_wingbeats, p.controller ? "on" : "off", pitch_dev / deg,
-      last.mean_thoracic_angle / deg, last.frequency, last.stroke_plane / deg, com_dev,
+      r.beats.size(), p.tethered_wingbeats, p.controller ? "on" : "off", pitch_dev / kDeg,
+      last.mean_thoracic_angle / kDeg, last.frequency, last.stroke_plane / kDeg, com_dev,
       r.body_length * 1e3);
   std::cout << "\nwritten: " << dir
             << "/{free_flight_steps.csv, free_flight_wingbeats.csv, vtk/free_flight.pvd}, " << dir

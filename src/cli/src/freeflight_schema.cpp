@@ -2,7 +2,10 @@
 
 namespace flexfly::cli {
 
-void add_freeflight_keys(io::Schema& s) {
+namespace {
+
+// The flight and the body: wingbeats, attitude, the joint elements.
+void add_freeflight_body_keys(io::Schema& s) {
   s.section("freeflight",
             "Free flight of the hawkmoth body (thesis 4.2.4): the 43-node beam body of [body] "
             "with both wings of [wing] flapping with the harmonic stroke of [flapping] "
@@ -36,6 +39,10 @@ void add_freeflight_keys(io::Schema& s) {
       .positive();
   s.real("freeflight.joint_radius", 2.5e-3, "m", "Radius of the joint elements (assumed).")
       .positive();
+}
+
+// Trim, release and the PD controller: targets, gains, saturation.
+void add_freeflight_control_keys(io::Schema& s) {
   s.boolean("freeflight.trim", true,
             "Trim the baseline kinematics on the tethered wingbeat first (frequency, stroke "
             "plane, positional offset: mean force = weight, no mean pitching moment).");
@@ -82,6 +89,13 @@ void add_freeflight_keys(io::Schema& s) {
          "Saturation of the stroke plane change.").positive();
   s.real("freeflight.limit_frequency", 5.0, "Hz", "Saturation of the frequency change.")
       .positive();
+}
+
+}  // namespace
+
+void add_freeflight_keys(io::Schema& s) {
+  add_freeflight_body_keys(s);
+  add_freeflight_control_keys(s);
 }
 
 }  // namespace flexfly::cli

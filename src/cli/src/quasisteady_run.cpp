@@ -1,6 +1,7 @@
 #include "quasisteady_run.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <filesystem>
@@ -10,26 +11,15 @@
 
 #include "case_loading.hpp"
 #include "case_model.hpp"
+#include "flexfly/core/units.hpp"
 #include "flexfly/io/csv.hpp"
 #include "flexfly/io/vtk.hpp"
 #include "flexfly/model/wing_mesh.hpp"
 
 namespace flexfly::cli {
 namespace {
-constexpr double deg = M_PI / 180;
 
-quasisteady::QuasiSteadyParams qs_params(const io::Case& c) {
-  quasisteady::QuasiSteadyParams p;
-  p.fit = quasisteady::parse_fit(c.string("quasisteady.fit"));
-  p.density = c.real("air.rho");
-  p.strips = static_cast<int>(c.integer("quasisteady.blades"));
-  p.rotational = c.boolean("quasisteady.rotational");
-  p.added_mass = c.boolean("quasisteady.added_mass");
-  p.rotational_coefficient = c.real("quasisteady.rotational_coefficient");
-  return p;
-}
-
-// Omega and the rotation axis that C_v and C_h are normalised with (DESIGN.md 3). A flapping
+// Omega and the rotation axis that C_v and C_h are normalised with (design notes 3). A flapping
 // wing uses U_ref / R = 2 Phi f and the stroke-plane normal.
 quasisteady::CoefficientReference coefficient_reference(const io::Case& c) {
   quasisteady::CoefficientReference r;
@@ -39,7 +29,7 @@ quasisteady::CoefficientReference coefficient_reference(const io::Case& c) {
   } else {
     r.omega = derived_quantities(c).U_ref / c.real("wing.R");
     const double beta = type == "morphing" ? case_morphing_wing(c).stroke_plane
-                                           : c.real("flapping.stroke_plane") * deg;
+                                           : c.real("flapping.stroke_plane") * kDeg;
     r.axis = rot_y(beta) * Vec3::UnitZ();
   }
   return r;
@@ -84,11 +74,10 @@ void write_wing_frames(const io::Case& c, const model::Planform& wing,
   pvd.write();
 }
 
-
 }  // namespace
 
-nlohmann::json phase_average_json(const quasisteady::PhaseAverage& a) {
-  return {{"from_deg", a.from / deg}, {"to_deg", a.to / deg},       {"Cv", a.cv},
+nlohmann::json phase_average_json(const PhaseAverage& a) {
+  return {{"from_deg", a.from / kDeg}, {"to_deg", a.to / kDeg},       {"Cv", a.cv},
           {"Ch", a.ch},               {"Cv_over_Ch", a.cv / a.ch},  {"Fv_N", a.vertical_force},
           {"Q_Nm", a.axis_torque},    {"P_aero_W", a.power_aero},   {"P_inertial_W", a.power_inertial},
           {"duration_s", a.duration}};
@@ -99,17 +88,17 @@ RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, doubl
   std::filesystem::create_directories(dir);
   const auto kin = model::make_kinematics(case_kinematics(c, aoa_deg));
   const double end = case_end_time(c, *kin);
-  const quasisteady::BladeElementModel bem(wing, qs_params(c));
+  const quasisteady::BladeElementModel bem(wing, case_quasisteady_params(c));
   const int n = static_cast<int>(std::ceil(end / c.real("time.dt") - 1e-9));
-  const std::vector<double> times = quasisteady::time_grid(0, end, n);
+  const std::vector<double> times = time_grid(0, end, n);
   std::optional<quasisteady::WingInertia> inertia;
   if (c.real("wing.mass") > 0) inertia = quasisteady::plate_inertia_for_mass(wing, c.real("wing.mass"));
-  const quasisteady::TimeSeries ts = quasisteady::simulate(
+  const TimeSeries ts = quasisteady::simulate(
       *kin, bem, times, coefficient_reference(c), inertia ? &*inertia : nullptr);
 
   io::CsvWriter csv((std::filesystem::path(dir) / "forces.csv").string(),
-                    quasisteady::TimeSeries::columns());
-  for (const auto& s : ts.samples) csv.row(quasisteady::TimeSeries::row(s));
+                    quasisteady::csv_columns());
+  for (const auto& s : ts.samples) csv.row(quasisteady::csv_row(s));
   write_wing_frames(c, wing, *kin, times, dir);
 
   RunSummary r;
@@ -118,8 +107,8 @@ RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, doubl
   r.samples = static_cast<int>(ts.samples.size());
   const double swept = ts.samples.back().revolution_angle;
   if (std::isfinite(swept)) {
-    if (swept >= M_PI) r.unsteady = quasisteady::phase_average(ts, 0, M_PI);
-    if (swept >= 6 * M_PI - 1e-9) r.steady = quasisteady::phase_average(ts, 4 * M_PI, 6 * M_PI);
+    if (swept >= std::numbers::pi) r.unsteady = phase_average(ts, 0, std::numbers::pi);
+    if (swept >= 6 * std::numbers::pi - 1e-9) r.steady = phase_average(ts, 4 * std::numbers::pi, 6 * std::numbers::pi);
   }
   nlohmann::json j;
   j["title"] = c.string("title");

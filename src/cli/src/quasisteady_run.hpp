@@ -13,15 +13,15 @@ namespace flexfly::cli {
 
 struct RunSummary {
   double aoa_deg = 0;
-  std::optional<quasisteady::PhaseAverage> unsteady;  // revolution angle 0-180 deg
-  std::optional<quasisteady::PhaseAverage> steady;    // 720-1080 deg
+  std::optional<PhaseAverage> unsteady;  // revolution angle 0-180 deg
+  std::optional<PhaseAverage> steady;    // 720-1080 deg
   double end_time = 0;                                // s
   int samples = 0;
   int stop_signal = 0;  // the signal that stopped the run before its end (0: it ran to the end)
 };
 
 // A phase average as summary.json writes it (the quasi-steady and the CFD runs alike).
-nlohmann::json phase_average_json(const quasisteady::PhaseAverage& a);
+nlohmann::json phase_average_json(const PhaseAverage& a);
 
 RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, double aoa_deg,
                            const std::string& dir);

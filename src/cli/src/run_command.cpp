@@ -31,19 +31,20 @@ std::string cell(const std::optional<ThesisRow>& r, double ThesisRow::*field) {
 }
 
 void print_table(const std::vector<RunSummary>& runs, const std::string& model) {
+  const ThesisTables thesis = read_thesis_tables();
   std::cout << "\nPhase-averaged coefficients (flexfly " << model << " vs thesis CFD, rigid wing)\n";
   std::cout << fmt::format("{:>7} {:>9} | {:>7} {:>7} | {:>7} {:>7}\n", "AoA", "phase",
                            "C_v", "thesis", "C_h", "thesis");
   for (const auto& r : runs) {
-    const auto row = [&](const char* name, const std::optional<quasisteady::PhaseAverage>& a,
+    const auto row = [&](const char* name, const std::optional<PhaseAverage>& a,
                          const std::optional<ThesisRow>& t) {
       if (!a) return;
       std::cout << fmt::format("{:>7.1f} {:>9} | {:>7.3f} {} | {:>7.3f} {}\n", r.aoa_deg, name,
                                a->cv, cell(t, &ThesisRow::cv_rigid), a->ch,
                                cell(t, &ThesisRow::ch_rigid));
     };
-    row("unsteady", r.unsteady, thesis_row(thesis_table_2_1, r.aoa_deg));
-    row("steady", r.steady, thesis_row(thesis_table_2_2, r.aoa_deg));
+    row("unsteady", r.unsteady, thesis_row(thesis.unsteady, r.aoa_deg));
+    row("steady", r.steady, thesis_row(thesis.steady, r.aoa_deg));
   }
   std::cout << "(thesis: Table 2.1 unsteady phase 0-180 deg, Table 2.2 steady phase 720-1080 deg)\n";
 }
@@ -53,9 +54,10 @@ void write_sweep(const std::string& path, const std::vector<RunSummary>& runs) {
                          "Cv_thesis_rigid_unsteady", "Ch_thesis_rigid_unsteady",
                          "Cv_thesis_rigid_steady", "Ch_thesis_rigid_steady"});
   const double nan = std::nan("");
+  const ThesisTables thesis = read_thesis_tables();
   for (const auto& r : runs) {
-    const auto u = thesis_row(thesis_table_2_1, r.aoa_deg);
-    const auto s = thesis_row(thesis_table_2_2, r.aoa_deg);
+    const auto u = thesis_row(thesis.unsteady, r.aoa_deg);
+    const auto s = thesis_row(thesis.steady, r.aoa_deg);
     w.row({r.aoa_deg, r.unsteady ? r.unsteady->cv : nan, r.unsteady ? r.unsteady->ch : nan,
            r.steady ? r.steady->cv : nan, r.steady ? r.steady->ch : nan,
            u ? u->cv_rigid : nan, u ? u->ch_rigid : nan, s ? s->cv_rigid : nan,

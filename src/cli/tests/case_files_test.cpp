@@ -60,7 +60,7 @@ TEST(CaseFiles, DefaultCaseIsTheThesisRevolvingWing) {
   EXPECT_EQ(c.string("kinematics.type"), "revolving");
   EXPECT_DOUBLE_EQ(c.reals("revolving.aoa").front(), 40.0);
   const DerivedQuantities d = derived_quantities(c);
-  EXPECT_NEAR(d.Re, 6433, 1);  // DESIGN.md 3: Re = 6,433
+  EXPECT_NEAR(d.Re, 6433, 1);  // design notes 3: Re = 6,433
   EXPECT_EQ(error_of({}), "<no error>");
 }
 

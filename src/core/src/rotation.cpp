@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace flexfly {
 
@@ -52,7 +53,7 @@ Vec3 log_so3(const Mat3& r) {
   // r - r^T = 2 sin(angle) skew(n); angle / (2 sin angle) -> (1 + angle^2 / 6) / 2 for small angles.
   const Vec3 s2 = unskew(r - r.transpose());
   if (angle < 1e-6) return 0.5 * (1 + angle * angle / 6) * s2;
-  if (M_PI - angle < 1e-6) {
+  if (std::numbers::pi - angle < 1e-6) {
     // Near pi: axis from the symmetric part, r = 2 n n^T - I.
     const Mat3 b = 0.5 * (r + Mat3::Identity());
     int k = 0;

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <random>
 
@@ -7,9 +8,9 @@
 using namespace flexfly;
 
 TEST(Rotation, AxisRotationsAreRightHanded) {
-  EXPECT_NEAR((rot_z(M_PI / 2) * Vec3::UnitX() - Vec3::UnitY()).norm(), 0, 1e-15);
-  EXPECT_NEAR((rot_x(M_PI / 2) * Vec3::UnitY() - Vec3::UnitZ()).norm(), 0, 1e-15);
-  EXPECT_NEAR((rot_y(M_PI / 2) * Vec3::UnitZ() - Vec3::UnitX()).norm(), 0, 1e-15);
+  EXPECT_NEAR((rot_z(std::numbers::pi / 2) * Vec3::UnitX() - Vec3::UnitY()).norm(), 0, 1e-15);
+  EXPECT_NEAR((rot_x(std::numbers::pi / 2) * Vec3::UnitY() - Vec3::UnitZ()).norm(), 0, 1e-15);
+  EXPECT_NEAR((rot_y(std::numbers::pi / 2) * Vec3::UnitZ() - Vec3::UnitX()).norm(), 0, 1e-15);
 }
 
 TEST(Rotation, ExpMatchesAxisRotation) {
@@ -20,7 +21,7 @@ TEST(Rotation, ExpMatchesAxisRotation) {
 TEST(Rotation, LogInvertsExpIncludingSmallAndNearPi) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
-  for (double scale : {1e-9, 1e-5, 0.1, 1.0, 3.0, M_PI - 1e-8}) {
+  for (double scale : {1e-9, 1e-5, 0.1, 1.0, 3.0, std::numbers::pi - 1e-8}) {
     for (int k = 0; k < 20; ++k) {
       Vec3 axis(u(rng), u(rng), u(rng));
       axis.normalize();

@@ -4,7 +4,7 @@
 #include <array>
 
 #include "flexfly/beam/measures.hpp"
-#include "wingbeat.hpp"
+#include "flexfly/coupling/wingbeat.hpp"
 
 namespace flexfly::coupling {
 

@@ -34,19 +34,19 @@ TEST(FreeFlight, FreeWingbeatsStayInTheSymmetryPlaneAndWriteOutputs) {
   FreeFlightParams p;
   p.steps_per_wingbeat = 40;
   p.wingbeats = 4;
-  p.output_dir = (std::filesystem::temp_directory_path() / "flexfly_coupling_free_flight").string();
-  const FreeFlightResult r = run_free_flight(p, table41_planform());
+  const std::string dir = (std::filesystem::temp_directory_path() / "flexfly_coupling_free_flight").string();
+  const FreeFlightResult r = run_free_flight(p, table41_planform(), dir);
   ASSERT_EQ(r.steps.size(), 160u);
   for (const auto& s : r.steps) {
     EXPECT_LT(std::abs(s.com.y() - r.com0.y()), 1e-9 * r.body_length);
     EXPECT_TRUE(std::isfinite(s.thoracic_angle));
   }
-  const io::CsvTable steps = io::read_csv(p.output_dir + "/free_flight_steps.csv");
-  const io::CsvTable beats = io::read_csv(p.output_dir + "/free_flight_wingbeats.csv");
+  const io::CsvTable steps = io::read_csv(dir + "/free_flight_steps.csv");
+  const io::CsvTable beats = io::read_csv(dir + "/free_flight_wingbeats.csv");
   EXPECT_EQ(steps.rows.size(), 160u);
   EXPECT_EQ(beats.rows.size(), 4u);
-  EXPECT_TRUE(std::filesystem::exists(p.output_dir + "/vtk/free_flight.pvd"));
-  std::filesystem::remove_all(p.output_dir);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/vtk/free_flight.pvd"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FreeFlight, BadParametersAreRejected) {

@@ -1,4 +1,4 @@
-// Quick verification of the coupling suite (issue 5 check 6): every row must pass.
+// Quick verification of the coupling suite: every row must pass.
 #include <gtest/gtest.h>
 
 #include "flexfly/coupling/verify.hpp"

@@ -30,130 +30,147 @@ void copy(Block& dst, std::size_t cd, const Block& src, std::size_t cs) {
   dst.w[cd] = src.w[cs];
 }
 
+// One ghost cell of a pass: block face 2 d + side, ghost layer m (1 = next to the face), at
+// the tangential indices (a1, a2) along e1 = d + 1, e2 = d + 2 (mod 3).
+struct GhostSite {
+  int d, e1, e2, a1, a2, side, m, nd;
+  int fi;              // boundary face index (lower face of cell fi)
+  std::size_t cg, cm;  // the ghost and its mirror image
+  // Cell index ad along d in block bb at the site's tangential indices.
+  std::size_t at(const Block& bb, int ad) const {
+    int q[3];
+    q[d] = ad;
+    q[e1] = a1;
+    q[e2] = a2;
+    return bb.cell(q[0], q[1], q[2]);
+  }
+};
+
+// Characteristic far field. Inflow or outflow from the normal velocity (relative to the grid)
+// of the first interior cell at the last time level: fixed during the sub-iterations of a step,
+// so that the residual stays a smooth function of the iterate (a switch on faces with u.n near
+// 0 stalled the Newton iteration). S of the face points to +d; outward is -S on side 0.
+void fill_characteristic(Block& b, const GhostSite& g, const GhostContext& ctx) {
+  const int d = g.d, nd = g.nd, side = g.side, m = g.m;
+  const std::size_t cg = g.cg, cm = g.cm;
+  const std::size_t cf = g.at(b, g.fi), c0 = g.at(b, side == 0 ? 0 : nd - 1);
+  const double un = (side == 0 ? -1.0 : 1.0) * (b.sx[d][cf] * b.u_n[c0] + b.sy[d][cf] * b.v_n[c0] +
+                                                b.sz[d][cf] * b.w_n[c0] - b.wf[d][cf]);
+  const State& qf = ctx.freestream;
+  if (!(un > 0)) {
+    // Inflow: three incoming characteristics (U twice, a - c): the free-stream
+    // velocity on the face; one outgoing (a + c): pressure extrapolated.
+    b.p[cg] = b.p[cm];
+    b.u[cg] = 2 * qf[1] - b.u[cm];
+    b.v[cg] = 2 * qf[2] - b.v[cm];
+    b.w[cg] = 2 * qf[3] - b.w[cm];
+    return;
+  }
+  // Outflow: one incoming characteristic (a - c < 0) needs one condition. Unsteady:
+  // every variable is convected out of the face, dq/dt + U_n dq/dn = 0 on the face
+  // value (Orlanski 1976; exact for a disturbance carried by the stream), with
+  // U_n = un / |S| and dq/dn from the face and the first cell (h/2 apart, h =
+  // V/|S|); BDF2 for the velocity, BDF1 for the pressure (no p level n-1 is kept).
+  // Steady: p = p_inf on the face, velocity extrapolated linearly.
+  const std::size_t c1 = g.at(b, side == 0 ? std::min(1, nd - 1) : std::max(nd - 2, 0));
+  const std::size_t g1 = g.at(b, side == 0 ? -1 : nd);
+  const double kk = 2 * un / b.vol[c0];
+  double pf = qf[0];
+  if (ctx.order > 0) pf = (kk * b.p[c0] + 0.5 * (b.p_n[g1] + b.p_n[c0]) / ctx.dt) / (1 / ctx.dt + kk);
+  b.p[cg] = 2 * pf - b.p[cm];
+  auto face = [&](const std::vector<double>& a, const std::vector<double>& an,
+                  const std::vector<double>& anm1) {
+    const double fn = 0.5 * (an[g1] + an[c0]);
+    if (ctx.order == 1) return (kk * a[c0] + fn / ctx.dt) / (1 / ctx.dt + kk);
+    const double fnm1 = 0.5 * (anm1[g1] + anm1[c0]);
+    return (kk * a[c0] - (ctx.bdf.a1 * fn + ctx.bdf.a2 * fnm1) / ctx.dt) / (ctx.bdf.a0 / ctx.dt + kk);
+  };
+  if (ctx.order > 0) {
+    b.u[cg] = 2 * face(b.u, b.u_n, b.u_nm1) - b.u[cm];
+    b.v[cg] = 2 * face(b.v, b.v_n, b.v_nm1) - b.v[cm];
+    b.w[cg] = 2 * face(b.w, b.w_n, b.w_nm1) - b.w[cm];
+  } else {
+    b.u[cg] = b.u[c0] + m * (b.u[c0] - b.u[c1]);
+    b.v[cg] = b.v[c0] + m * (b.v[c0] - b.v[c1]);
+    b.w[cg] = b.w[c0] + m * (b.w[c0] - b.w[c1]);
+  }
+}
+
+// No-slip wall: the velocity reflected about the wall's, the pressure mirrored.
+void fill_wall(Block& b, const BoundaryCondition& bc, const GhostSite& g, const GhostContext& ctx) {
+  int q[3];
+  q[g.d] = g.fi;
+  q[g.e1] = g.a1;
+  q[g.e2] = g.a2;
+  const Vec3 uw = wall_velocity(b, bc, g.d, q[0], q[1], q[2], ctx);
+  b.p[g.cg] = b.p[g.cm];
+  b.u[g.cg] = 2 * uw.x() - b.u[g.cm];
+  b.v[g.cg] = 2 * uw.y() - b.v[g.cm];
+  b.w[g.cg] = 2 * uw.z() - b.w[g.cm];
+}
+
+// Slip plane: the mirror velocity reflected about the face normal.
+void fill_symmetry(Block& b, const GhostSite& g) {
+  const std::size_t cf = g.at(b, g.fi), cm = g.cm, cg = g.cg;
+  Vec3 nrm(b.sx[g.d][cf], b.sy[g.d][cf], b.sz[g.d][cf]);
+  nrm.normalize();
+  const Vec3 um(b.u[cm], b.v[cm], b.w[cm]);
+  const Vec3 ug = um - 2 * um.dot(nrm) * nrm;
+  b.p[cg] = b.p[cm];
+  b.u[cg] = ug.x();
+  b.v[cg] = ug.y();
+  b.w[cg] = ug.z();
+}
+
+void fill_ghost(std::vector<Block>& blocks, Block& b, const BoundaryCondition& bc, const GhostSite& g,
+                const GhostContext& ctx) {
+  switch (bc.type) {
+    case BcType::periodic: {
+      const int gi = g.side == 0 ? -g.m : g.nd - 1 + g.m;
+      copy(b, g.cg, b, g.at(b, ((gi % g.nd) + g.nd) % g.nd));
+      break;
+    }
+    case BcType::interface: {
+      const Block& nb = blocks[std::size_t(bc.neighbour)];
+      const int nn = g.d == 0 ? nb.ni : g.d == 1 ? nb.nj : nb.nk;
+      copy(b, g.cg, nb, g.at(nb, g.side == 0 ? nn - g.m : g.m - 1));
+      break;
+    }
+    case BcType::farfield: set(b, g.cg, ctx.freestream); break;
+    case BcType::characteristic: fill_characteristic(b, g, ctx); break;
+    case BcType::dirichlet:
+      set(b, g.cg, bc.state(Vec3(b.xc[g.cg], b.yc[g.cg], b.zc[g.cg]), ctx.time));
+      break;
+    case BcType::wall: fill_wall(b, bc, g, ctx); break;
+    case BcType::symmetry: fill_symmetry(b, g); break;
+  }
+}
+
 void fill_direction(std::vector<Block>& blocks, int d, const GhostContext& ctx) {
   const int ng = Block::ng;
   for (auto& b : blocks) {
     const int n[3] = {b.ni, b.nj, b.nk};
     int lo[3], hi[3];
-    for (int e = 0; e < 3; ++e) {
-      lo[e] = e < d ? -ng : 0;
-      hi[e] = e < d ? n[e] + ng : n[e];
-    }
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    const int nd = n[d];
-    for (int a2 = lo[e2]; a2 < hi[e2]; ++a2)
-      for (int a1 = lo[e1]; a1 < hi[e1]; ++a1) {
-        auto at = [&](const Block& bb, int ad) {
-          int q[3];
-          q[d] = ad;
-          q[e1] = a1;
-          q[e2] = a2;
-          return bb.cell(q[0], q[1], q[2]);
-        };
-        for (int side = 0; side < 2; ++side) {
-          const auto& bc = b.bc[std::size_t(2 * d + side)];
-          // Boundary face index (lower face of cell `fi`) and the cell indices of the
-          // ghosts (g) and their mirror images (m).
-          const int fi = side == 0 ? 0 : nd;
-          for (int m = 1; m <= ng; ++m) {
-            const int g = side == 0 ? -m : nd - 1 + m;
-            const int mi = std::max(0, std::min(nd - 1, side == 0 ? m - 1 : nd - m));
-            const std::size_t cg = at(b, g), cm = at(b, mi);
-            switch (bc.type) {
-              case BcType::periodic: {
-                const int r = ((g % nd) + nd) % nd;
-                copy(b, cg, b, at(b, r));
-                break;
-              }
-              case BcType::interface: {
-                const Block& nb = blocks[std::size_t(bc.neighbour)];
-                const int nn = d == 0 ? nb.ni : d == 1 ? nb.nj : nb.nk;
-                copy(b, cg, nb, at(nb, side == 0 ? nn - m : m - 1));
-                break;
-              }
-              case BcType::farfield:
-                set(b, cg, ctx.freestream);
-                break;
-              case BcType::characteristic: {
-                // Inflow or outflow from the normal velocity (relative to the grid) of the
-                // first interior cell at the last time level: fixed during the sub-iterations
-                // of a step, so that the residual stays a smooth function of the iterate (a
-                // switch on faces with u.n near 0 stalled the Newton iteration). S of the face
-                // points to +d; outward is -S on side 0.
-                const std::size_t cf = at(b, fi), c0 = at(b, side == 0 ? 0 : nd - 1);
-                const double un = (side == 0 ? -1.0 : 1.0) * (b.sx[d][cf] * b.u_n[c0] + b.sy[d][cf] * b.v_n[c0] +
-                                                              b.sz[d][cf] * b.w_n[c0] - b.wf[d][cf]);
-                const State& qf = ctx.freestream;
-                if (un > 0) {
-                  // Outflow: one incoming characteristic (a - c < 0) needs one condition. Unsteady:
-                  // every variable is convected out of the face, dq/dt + U_n dq/dn = 0 on the face
-                  // value (Orlanski 1976; exact for a disturbance carried by the stream), with
-                  // U_n = un / |S| and dq/dn from the face and the first cell (h/2 apart, h =
-                  // V/|S|); BDF2 for the velocity, BDF1 for the pressure (no p level n-1 is kept).
-                  // Steady: p = p_inf on the face, velocity extrapolated linearly.
-                  const std::size_t c1 = at(b, side == 0 ? std::min(1, nd - 1) : std::max(nd - 2, 0));
-                  const std::size_t g1 = at(b, side == 0 ? -1 : nd);
-                  const double kk = 2 * un / b.vol[c0];
-                  double pf = qf[0];
-                  if (ctx.order > 0) pf = (kk * b.p[c0] + 0.5 * (b.p_n[g1] + b.p_n[c0]) / ctx.dt) / (1 / ctx.dt + kk);
-                  b.p[cg] = 2 * pf - b.p[cm];
-                  auto face = [&](const std::vector<double>& a, const std::vector<double>& an,
-                                  const std::vector<double>& anm1) {
-                    const double fn = 0.5 * (an[g1] + an[c0]);
-                    if (ctx.order == 1) return (kk * a[c0] + fn / ctx.dt) / (1 / ctx.dt + kk);
-                    const double fnm1 = 0.5 * (anm1[g1] + anm1[c0]);
-                    return (kk * a[c0] - (ctx.bdf.a1 * fn + ctx.bdf.a2 * fnm1) / ctx.dt) / (ctx.bdf.a0 / ctx.dt + kk);
-                  };
-                  if (ctx.order > 0) {
-                    b.u[cg] = 2 * face(b.u, b.u_n, b.u_nm1) - b.u[cm];
-                    b.v[cg] = 2 * face(b.v, b.v_n, b.v_nm1) - b.v[cm];
-                    b.w[cg] = 2 * face(b.w, b.w_n, b.w_nm1) - b.w[cm];
-                  } else {
-                    b.u[cg] = b.u[c0] + m * (b.u[c0] - b.u[c1]);
-                    b.v[cg] = b.v[c0] + m * (b.v[c0] - b.v[c1]);
-                    b.w[cg] = b.w[c0] + m * (b.w[c0] - b.w[c1]);
-                  }
-                } else {
-                  // Inflow: three incoming characteristics (U twice, a - c): the free-stream
-                  // velocity on the face; one outgoing (a + c): pressure extrapolated.
-                  b.p[cg] = b.p[cm];
-                  b.u[cg] = 2 * qf[1] - b.u[cm];
-                  b.v[cg] = 2 * qf[2] - b.v[cm];
-                  b.w[cg] = 2 * qf[3] - b.w[cm];
-                }
-                break;
-              }
-              case BcType::dirichlet:
-                set(b, cg, bc.state(Vec3(b.xc[cg], b.yc[cg], b.zc[cg]), ctx.time));
-                break;
-              case BcType::wall: {
-                int q[3];
-                q[d] = fi;
-                q[e1] = a1;
-                q[e2] = a2;
-                const Vec3 uw = wall_velocity(b, bc, d, q[0], q[1], q[2], ctx);
-                b.p[cg] = b.p[cm];
-                b.u[cg] = 2 * uw.x() - b.u[cm];
-                b.v[cg] = 2 * uw.y() - b.v[cm];
-                b.w[cg] = 2 * uw.z() - b.w[cm];
-                break;
-              }
-              case BcType::symmetry: {
-                const std::size_t cf = at(b, fi);
-                Vec3 nrm(b.sx[d][cf], b.sy[d][cf], b.sz[d][cf]);
-                nrm.normalize();
-                const Vec3 um(b.u[cm], b.v[cm], b.w[cm]);
-                const Vec3 ug = um - 2 * um.dot(nrm) * nrm;
-                b.p[cg] = b.p[cm];
-                b.u[cg] = ug.x();
-                b.v[cg] = ug.y();
-                b.w[cg] = ug.z();
-                break;
-              }
-            }
+    pass_ranges(n, d, lo, hi);
+    GhostSite g{};
+    g.d = d;
+    g.e1 = (d + 1) % 3;
+    g.e2 = (d + 2) % 3;
+    g.nd = n[d];
+    const int nd = g.nd;
+    for (g.a2 = lo[g.e2]; g.a2 < hi[g.e2]; ++g.a2)
+      for (g.a1 = lo[g.e1]; g.a1 < hi[g.e1]; ++g.a1)
+        for (g.side = 0; g.side < 2; ++g.side) {
+          const auto& bc = b.bc[std::size_t(2 * d + g.side)];
+          g.fi = g.side == 0 ? 0 : nd;
+          for (g.m = 1; g.m <= ng; ++g.m) {
+            const int gi = g.side == 0 ? -g.m : nd - 1 + g.m;
+            const int mi = std::max(0, std::min(nd - 1, g.side == 0 ? g.m - 1 : nd - g.m));
+            g.cg = g.at(b, gi);
+            g.cm = g.at(b, mi);
+            fill_ghost(blocks, b, bc, g, ctx);
           }
         }
-      }
   }
 }
 

@@ -55,12 +55,8 @@ void fill_ghost_nodes(std::vector<Block>& blocks, int d) {
   const int ng = Block::ng;
   for (auto& b : blocks) {
     const int n[3] = {b.ni, b.nj, b.nk};
-    // Ranges of the other two directions: extended if already filled (earlier pass).
     int lo[3], hi[3];
-    for (int e = 0; e < 3; ++e) {
-      lo[e] = e < d ? -ng : 0;
-      hi[e] = e < d ? n[e] + ng : n[e];
-    }
+    pass_ranges(n, d, lo, hi);
     const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
     const auto& bl = b.bc[2 * d];
     const auto& bh = b.bc[2 * d + 1];

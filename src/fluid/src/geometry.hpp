@@ -19,6 +19,15 @@ inline Vec3 face_vector(const Vec3& p00, const Vec3& p10, const Vec3& p11, const
 // the swept hexahedra of a cell's faces add up to the change of its volume exactly (GCL).
 double hex_volume(const Vec3 (&p)[2][2][2]);
 
+// Index ranges of the three directions in the ghost pass of direction d (cells: [lo, hi),
+// nodes: [lo, hi]): the directions before d extend over the ghosts the earlier passes filled.
+inline void pass_ranges(const int (&n)[3], int d, int (&lo)[3], int (&hi)[3]) {
+  for (int e = 0; e < 3; ++e) {
+    lo[e] = e < d ? -Block::ng : 0;
+    hi[e] = e < d ? n[e] + Block::ng : n[e];
+  }
+}
+
 // Fill the ghost nodes of direction d of every block (periodic copies, interface copies from
 // the neighbour, or point reflection through the boundary node). Call for d = 0, 1, 2 in turn.
 void fill_ghost_nodes(std::vector<Block>& blocks, int d);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 #include <random>
 
 #include "flexfly/core/error.hpp"
@@ -84,7 +85,7 @@ NodeBox cylinder_ogrid(int ni, int nj, int nk, double r_far, double dr_wall, dou
       const double r = q == 1.0 ? 0.5 + L * j / nj : 0.5 + dr_wall * (std::pow(q, j) - 1) / (q - 1);
       for (int i = 0; i <= ni; ++i) {
         // Clockwise in theta so that (i, j, k) = (around, outward, span) is right-handed.
-        const double th = -2 * M_PI * (i % ni) / ni;
+        const double th = -2 * std::numbers::pi * (i % ni) / ni;
         g.at(i, j, k) = Vec3(r * std::cos(th), r * std::sin(th), span * k / nk);
       }
     }

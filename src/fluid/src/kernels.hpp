@@ -62,7 +62,7 @@ inline double spectral_radius(const Q& q, double sx, double sy, double sz, doubl
 }
 
 // Roe flux: F = (F(qL) + F(qR))/2 - |A(qm)| (qR - qL)/2 with qm the arithmetic mean, for which
-// F(qR) - F(qL) = A(qm)(qR - qL) holds exactly (DESIGN.md 4). |A| in closed form: in the basis
+// F(qR) - F(qL) = A(qm)(qR - qL) holds exactly (every flux component is at most quadratic in q). |A| in closed form: in the basis
 // (dp, du_n, du_t) A is block lower-triangular, an acoustic 2x2 block
 // M = [[0, beta s], [s, 2a]] (eigenvalues a +- c) and U on the tangential velocity;
 // |M| = (a M + beta s^2 I)/c, and the coupling block follows from f(A) A = A f(A) with

@@ -126,26 +126,50 @@ double orthogonalise(const std::vector<Vec>& V, int j, Vec& w, double* h, Vec& p
   return std::sqrt(acc);
 }
 
-}  // namespace
+// The operator side of one Newton step in the flat layout: the frozen state q0, the weighted
+// residual f0 = W R(q0), the LU-SGS preconditioner (frozen at q0) and the Jacobian-free product.
+class NewtonOperator {
+public:
+  NewtonOperator(std::vector<Block>& blocks, const FluidSettings& s, const TimeContext& tc,
+                 const GhostContext& ctx, KrylovWorkspace& ws)
+      : blocks_(blocks), s_(s), tc_(tc), ctx_(ctx), ws_(ws), lay_(make_layout(blocks)) {}
 
-KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s, const TimeContext& tc,
-                              const GhostContext& ctx, int max_inner, double target_rms,
-                              KrylovWorkspace& ws) {
-  KrylovStep out;
-  ws.reorthogonalised = 0;
-  const Layout lay = make_layout(blocks);
-  const std::size_t N = 4 * lay.cells;
+  std::size_t cells() const { return lay_.cells; }
+  // Row weights, pseudo-time term, q0 and f0 from the blocks; returns |f0|.
+  double gather();
+  // The preconditioner is frozen at q0: its spectral radii are restored before every sweep.
+  void freeze_preconditioner();
+  // q = q0 + eps zz (q0 when zz is null).
+  void set_state(const Vec* zz, double eps);
+  // z = M^-1 (v / W): the LU-SGS sweep solves M d = -r, so r = -v / W.
+  void precondition(const Vec& v, Vec& zz);
+  // w = W (J + V/dtau) z by a forward difference of the full residual (ghost fill included).
+  void apply(const Vec& zz, Vec& ww);
+
+private:
+  std::vector<Block>& blocks_;
+  const FluidSettings& s_;
+  const TimeContext& tc_;
+  const GhostContext& ctx_;
+  KrylovWorkspace& ws_;
+  const Layout lay_;
+  double qnorm_ = 0;
+};
+
+double NewtonOperator::gather() {
+  const std::size_t N = 4 * lay_.cells;
   // Row weights W = 1 / (V (1 + sigma)): GMRES minimises |W R|, which is R/V on computed cells
   // (the norm the stopping test uses) and q - q_f on cells forced by the fortified term.
-  Vec &wgt = ws.wgt, &ptd = ws.ptd, &q0 = ws.q0, &f0 = ws.f0, &z = ws.z, &w = ws.w;
-  wgt.resize(lay.cells);
-  ptd.resize(lay.cells);
+  Vec &wgt = ws_.wgt, &ptd = ws_.ptd, &q0 = ws_.q0, &f0 = ws_.f0;
+  wgt.resize(lay_.cells);
+  ptd.resize(lay_.cells);
   q0.resize(N);
   f0.resize(N);
-  z.resize(N);
-  w.resize(N);
-  const double inv_cfl = 1.0 / s.cfl;
-  for_cells(blocks, lay, [&](Block& b, std::size_t c, std::size_t e) {
+  ws_.z.resize(N);
+  ws_.w.resize(N);
+  const double inv_cfl = 1.0 / s_.cfl;
+  const TimeContext& tc = tc_;
+  for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
     const double wg = 1.0 / (b.vol[c] * (1.0 + b.sigma[c]));
     wgt[e] = wg;
     double r = 0;
@@ -166,93 +190,85 @@ KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s
     f0[4 * e + 2] = wg * b.rv[c];
     f0[4 * e + 3] = wg * b.rw[c];
   });
-  const double beta0 = std::sqrt(dot(f0, f0, ws.partial));
-  if (!(beta0 > 0) || max_inner < 1) return out;
-  // The preconditioner is frozen at q0: its spectral radii are restored before every sweep.
-  ws.rad0.resize(blocks.size());
-  for (std::size_t n = 0; n < blocks.size(); ++n) ws.rad0[n] = blocks[n].rad;
-  ws.coarse.resize(s.coarse_levels > 0 ? blocks.size() : 0);
-  for (std::size_t n = 0; n < ws.coarse.size(); ++n)
-    build_coarse_hierarchy(blocks[n], s, tc, s.coarse_levels, ws.coarse[n]);
-  const double qnorm = std::sqrt(dot(q0, q0, ws.partial));
+  return std::sqrt(dot(f0, f0, ws_.partial));
+}
 
-  auto set_state = [&](const Vec* zz, double eps) {
-    for_cells(blocks, lay, [&](Block& b, std::size_t c, std::size_t e) {
-      b.p[c] = q0[4 * e] + (zz ? eps * (*zz)[4 * e] : 0.0);
-      b.u[c] = q0[4 * e + 1] + (zz ? eps * (*zz)[4 * e + 1] : 0.0);
-      b.v[c] = q0[4 * e + 2] + (zz ? eps * (*zz)[4 * e + 2] : 0.0);
-      b.w[c] = q0[4 * e + 3] + (zz ? eps * (*zz)[4 * e + 3] : 0.0);
-    });
-  };
-  // z = M^-1 (v / W): the LU-SGS sweep solves M d = -r, so r = -v / W.
-  auto precondition = [&](const Vec& v, Vec& zz) {
-    for_cells(blocks, lay, [&](Block& b, std::size_t c, std::size_t e) {
-      const double iw = 1.0 / wgt[e];
-      b.rp[c] = -v[4 * e] * iw;
-      b.ru[c] = -v[4 * e + 1] * iw;
-      b.rv[c] = -v[4 * e + 2] * iw;
-      b.rw[c] = -v[4 * e + 3] * iw;
-    });
-    for (std::size_t n = 0; n < blocks.size(); ++n) {
-      blocks[n].rad = ws.rad0[n];
-      if (ws.coarse.empty()) lusgs_solve(blocks[n], s, tc);
-      else multilevel_solve(blocks[n], s, tc, ws.coarse[n]);
-    }
-    for_cells(blocks, lay, [&](Block& b, std::size_t c, std::size_t e) {
-      zz[4 * e] = b.dp[c];
-      zz[4 * e + 1] = b.du[c];
-      zz[4 * e + 2] = b.dv[c];
-      zz[4 * e + 3] = b.dw[c];
-    });
-  };
-  // w = W (J + V/dtau) z by a forward difference of the full residual (ghost fill included).
-  auto apply = [&](const Vec& zz, Vec& ww) {
-    const double zn = std::sqrt(dot(zz, zz, ws.partial));
-    if (!(zn > 0)) {
-      std::fill(ww.begin(), ww.end(), 0.0);
-      return;
-    }
-    const double eps = 1e-8 * (1.0 + qnorm) / zn;
-    set_state(&zz, eps);
-    fill_ghost_cells(blocks, ctx);
-    for (auto& b : blocks) compute_residual(b, s, tc);
-    const double ie = 1.0 / eps;
-    for_cells(blocks, lay, [&](Block& b, std::size_t c, std::size_t e) {
-      const double wg = wgt[e], pt = ptd[e];
-      ww[4 * e] = (wg * b.rp[c] - f0[4 * e]) * ie + pt * zz[4 * e];
-      ww[4 * e + 1] = (wg * b.ru[c] - f0[4 * e + 1]) * ie + pt * zz[4 * e + 1];
-      ww[4 * e + 2] = (wg * b.rv[c] - f0[4 * e + 2]) * ie + pt * zz[4 * e + 2];
-      ww[4 * e + 3] = (wg * b.rw[c] - f0[4 * e + 3]) * ie + pt * zz[4 * e + 3];
-    });
-    set_state(nullptr, 0);
-  };
+void NewtonOperator::freeze_preconditioner() {
+  ws_.rad0.resize(blocks_.size());
+  for (std::size_t n = 0; n < blocks_.size(); ++n) ws_.rad0[n] = blocks_[n].rad;
+  ws_.coarse.resize(s_.coarse_levels > 0 ? blocks_.size() : 0);
+  for (std::size_t n = 0; n < ws_.coarse.size(); ++n)
+    build_coarse_hierarchy(blocks_[n], s_, tc_, s_.coarse_levels, ws_.coarse[n]);
+  qnorm_ = std::sqrt(dot(ws_.q0, ws_.q0, ws_.partial));
+}
 
-  // GMRES with classical Gram-Schmidt and re-orthogonalisation, Givens rotations (Saad &
-  // Schultz 1986).
-  const int m = max_inner;
-  const auto mm = std::size_t(m);
-  const double target = target_rms * std::sqrt(double(lay.cells));
-  std::vector<Vec>& V = ws.basis;
-  if (V.size() < mm + 1) V.resize(mm + 1);
-  scale(-1.0 / beta0, f0, V[0]);
-  std::vector<double> H((mm + 1) * mm, 0.0), cs(mm, 0.0), sn(mm, 0.0), g(mm + 1, 0.0), h2(mm + 1, 0.0);
-  auto h = [&](int i, int j) -> double& { return H[std::size_t(i) * std::size_t(m) + std::size_t(j)]; };
-  g[0] = beta0;
-  int k = 0;
-  for (int j = 0; j < m; ++j) {
-    precondition(V[std::size_t(j)], z);
-    apply(z, w);
-    ++out.applications;
-    double* hj = &h2[0];
-    double wn = 0;
-    double hn = orthogonalise(V, j, w, hj, ws.partial, wn);
-    for (int i = 0; i <= j; ++i) h(i, j) = hj[i];
-    if (hn < 1e-3 * wn) {
-      ++ws.reorthogonalised;
-      hn = orthogonalise(V, j, w, hj, ws.partial, wn);
-      for (int i = 0; i <= j; ++i) h(i, j) += hj[i];
-    }
-    h(j + 1, j) = hn;
+void NewtonOperator::set_state(const Vec* zz, double eps) {
+  const Vec& q0 = ws_.q0;
+  for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
+    b.p[c] = q0[4 * e] + (zz ? eps * (*zz)[4 * e] : 0.0);
+    b.u[c] = q0[4 * e + 1] + (zz ? eps * (*zz)[4 * e + 1] : 0.0);
+    b.v[c] = q0[4 * e + 2] + (zz ? eps * (*zz)[4 * e + 2] : 0.0);
+    b.w[c] = q0[4 * e + 3] + (zz ? eps * (*zz)[4 * e + 3] : 0.0);
+  });
+}
+
+void NewtonOperator::precondition(const Vec& v, Vec& zz) {
+  const Vec& wgt = ws_.wgt;
+  for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
+    const double iw = 1.0 / wgt[e];
+    b.rp[c] = -v[4 * e] * iw;
+    b.ru[c] = -v[4 * e + 1] * iw;
+    b.rv[c] = -v[4 * e + 2] * iw;
+    b.rw[c] = -v[4 * e + 3] * iw;
+  });
+  for (std::size_t n = 0; n < blocks_.size(); ++n) {
+    blocks_[n].rad = ws_.rad0[n];
+    if (ws_.coarse.empty()) lusgs_solve(blocks_[n], s_, tc_);
+    else multilevel_solve(blocks_[n], s_, tc_, ws_.coarse[n]);
+  }
+  for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
+    zz[4 * e] = b.dp[c];
+    zz[4 * e + 1] = b.du[c];
+    zz[4 * e + 2] = b.dv[c];
+    zz[4 * e + 3] = b.dw[c];
+  });
+}
+
+void NewtonOperator::apply(const Vec& zz, Vec& ww) {
+  const double zn = std::sqrt(dot(zz, zz, ws_.partial));
+  if (!(zn > 0)) {
+    std::fill(ww.begin(), ww.end(), 0.0);
+    return;
+  }
+  const double eps = 1e-8 * (1.0 + qnorm_) / zn;
+  set_state(&zz, eps);
+  fill_ghost_cells(blocks_, ctx_);
+  for (auto& b : blocks_) compute_residual(b, s_, tc_);
+  const double ie = 1.0 / eps;
+  const Vec &wgt = ws_.wgt, &ptd = ws_.ptd, &f0 = ws_.f0;
+  for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
+    const double wg = wgt[e], pt = ptd[e];
+    ww[4 * e] = (wg * b.rp[c] - f0[4 * e]) * ie + pt * zz[4 * e];
+    ww[4 * e + 1] = (wg * b.ru[c] - f0[4 * e + 1]) * ie + pt * zz[4 * e + 1];
+    ww[4 * e + 2] = (wg * b.rv[c] - f0[4 * e + 2]) * ie + pt * zz[4 * e + 2];
+    ww[4 * e + 3] = (wg * b.rw[c] - f0[4 * e + 3]) * ie + pt * zz[4 * e + 3];
+  });
+  set_state(nullptr, 0);
+}
+
+// The small least-squares problem of GMRES: the Hessenberg matrix reduced to upper triangular
+// form by Givens rotations as its columns arrive, and the rotated right-hand side g.
+struct GivensLeastSquares {
+  explicit GivensLeastSquares(int m, double beta0)
+      : m(m), H((std::size_t(m) + 1) * std::size_t(m), 0.0), cs(std::size_t(m), 0.0),
+        sn(std::size_t(m), 0.0), g(std::size_t(m) + 1, 0.0) {
+    g[0] = beta0;
+  }
+  double& h(int i, int j) { return H[std::size_t(i) * std::size_t(m) + std::size_t(j)]; }
+
+  // Column j (h(0..j+1, j) filled): apply the previous rotations, then a new one that zeroes
+  // h(j+1, j); g[j+1] is then the residual of the least-squares problem.
+  void rotate_column(int j) {
     for (int i = 0; i < j; ++i) {
       const double a = h(i, j), bb = h(i + 1, j);
       h(i, j) = cs[std::size_t(i)] * a + sn[std::size_t(i)] * bb;
@@ -265,23 +281,81 @@ KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s
     h(j + 1, j) = 0;
     g[std::size_t(j) + 1] = -sn[std::size_t(j)] * g[std::size_t(j)];
     g[std::size_t(j)] *= cs[std::size_t(j)];
+  }
+
+  // y = H^-1 g over the first k columns (upper triangular).
+  std::vector<double> solve(int k) {
+    std::vector<double> y(std::size_t(k), 0.0);
+    for (int i = k - 1; i >= 0; --i) {
+      double acc = g[std::size_t(i)];
+      for (int l = i + 1; l < k; ++l) acc -= h(i, l) * y[std::size_t(l)];
+      y[std::size_t(i)] = h(i, i) != 0 ? acc / h(i, i) : 0.0;
+    }
+    return y;
+  }
+
+  int m;
+  std::vector<double> H, cs, sn, g;
+};
+
+// Orthogonalises w against V[0..j] (a second pass when cancellation is large), stores the
+// projections in column j of the least-squares problem and returns |w|.
+double arnoldi_column(const std::vector<Vec>& V, int j, Vec& w, GivensLeastSquares& ls,
+                      std::vector<double>& hj, KrylovWorkspace& ws) {
+  double wn = 0;
+  double hn = orthogonalise(V, j, w, hj.data(), ws.partial, wn);
+  for (int i = 0; i <= j; ++i) ls.h(i, j) = hj[std::size_t(i)];
+  if (hn < 1e-3 * wn) {
+    ++ws.reorthogonalised;
+    hn = orthogonalise(V, j, w, hj.data(), ws.partial, wn);
+    for (int i = 0; i <= j; ++i) ls.h(i, j) += hj[std::size_t(i)];
+  }
+  ls.h(j + 1, j) = hn;
+  return hn;
+}
+
+}  // namespace
+
+KrylovStep newton_krylov_step(std::vector<Block>& blocks, const FluidSettings& s, const TimeContext& tc,
+                              const GhostContext& ctx, int max_inner, double target_rms,
+                              KrylovWorkspace& ws) {
+  KrylovStep out;
+  ws.reorthogonalised = 0;
+  NewtonOperator op(blocks, s, tc, ctx, ws);
+  const double beta0 = op.gather();
+  if (!(beta0 > 0) || max_inner < 1) return out;
+  op.freeze_preconditioner();
+
+  // GMRES with classical Gram-Schmidt and re-orthogonalisation, Givens rotations (Saad &
+  // Schultz 1986).
+  const int m = max_inner;
+  const auto mm = std::size_t(m);
+  const double target = target_rms * std::sqrt(double(op.cells()));
+  std::vector<Vec>& V = ws.basis;
+  if (V.size() < mm + 1) V.resize(mm + 1);
+  Vec &z = ws.z, &w = ws.w;
+  scale(-1.0 / beta0, ws.f0, V[0]);
+  GivensLeastSquares ls(m, beta0);
+  std::vector<double> hj(mm + 1, 0.0);
+  int k = 0;
+  for (int j = 0; j < m; ++j) {
+    op.precondition(V[std::size_t(j)], z);
+    op.apply(z, w);
+    ++out.applications;
+    const double hn = arnoldi_column(V, j, w, ls, hj, ws);
+    ls.rotate_column(j);
     k = j + 1;
-    if (std::abs(g[std::size_t(j) + 1]) <= target || !(hn > 1e-14 * beta0)) break;
+    if (std::abs(ls.g[std::size_t(j) + 1]) <= target || !(hn > 1e-14 * beta0)) break;
     scale(1.0 / hn, w, V[std::size_t(j) + 1]);
   }
-  // y = H^-1 g (upper triangular), correction z = M^-1 (V y / W).
-  std::vector<double> y(std::size_t(k), 0.0);
-  for (int i = k - 1; i >= 0; --i) {
-    double acc = g[std::size_t(i)];
-    for (int l = i + 1; l < k; ++l) acc -= h(i, l) * y[std::size_t(l)];
-    y[std::size_t(i)] = h(i, i) != 0 ? acc / h(i, i) : 0.0;
-  }
+  // Correction z = M^-1 (V y / W).
+  const std::vector<double> y = ls.solve(k);
   scale(y[0], V[0], w);
   for (int i = 1; i < k; ++i) axpy(y[std::size_t(i)], V[std::size_t(i)], w);
-  precondition(w, z);
+  op.precondition(w, z);
   ++out.applications;
-  set_state(&z, 1.0);
-  out.estimate = std::abs(g[std::size_t(k)]) / std::sqrt(double(lay.cells));
+  op.set_state(&z, 1.0);
+  out.estimate = std::abs(ls.g[std::size_t(k)]) / std::sqrt(double(op.cells()));
   return out;
 }
 

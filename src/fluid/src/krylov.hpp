@@ -16,7 +16,7 @@
 namespace flexfly::fluid {
 
 // Vectors of a Newton-Krylov step, kept from step to step: allocating the Krylov basis every
-// step cost 15 % of a revolving-wing run in page faults and zero fills (perf, session 5).
+// step cost 15 % of a revolving-wing run in page faults and zero fills (measured with perf).
 struct KrylovWorkspace {
   std::vector<double> wgt, ptd, q0, f0, z, w;
   std::vector<std::vector<double>> basis;

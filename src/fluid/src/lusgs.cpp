@@ -48,98 +48,123 @@ void neighbour_row(const Block& b, int d, std::size_t c0, int n, std::ptrdiff_t 
 inline Q load(const Block& b, std::size_t c) { return {b.p[c], b.u[c], b.v[c], b.w[c]}; }
 inline Q load_d(const Block& b, std::size_t c) { return {b.dp[c], b.du[c], b.dv[c], b.dw[c]}; }
 
+// The constants of one LU-SGS solve.
+struct Sweep {
+  int ni, nj, nk, nplanes;
+  double beta, time_fac;
+  std::ptrdiff_t st[3];
+};
+
+// The phases below run inside the parallel region of lusgs_solve: their `omp for` loops share
+// its threads (and end with its barriers).
+
+// Diagonal: local pseudo-time step V/dtau = sum(rad)/CFL, plus sum(rad), plus sigma V.
+void lusgs_diagonal(Block& b, const Sweep& w, double tau_fac) {
+#pragma omp for schedule(static)
+  for (int k = 0; k < w.nk; ++k)
+    for (int j = 0; j < w.nj; ++j)
+      for (int i = 0; i < w.ni; ++i) {
+        const std::size_t c = b.cell(i, j, k);
+        double r = 0;
+        for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(w.st[d])];
+        b.diag[c] = r * tau_fac + b.sigma[c] * b.vol[c];
+      }
+}
+
+// Terms of the j and k neighbours of a row (where the row has them) are in t1, t2; the cell
+// sums add them after the i neighbour, in the order d = 0, 1, 2 of a cell-by-cell sweep.
+
+// Forward sweep: (D + L) dq* = -R.
+void lusgs_forward(Block& b, const Sweep& w, RowTerms& t1, RowTerms& t2) {
+  const int ni = w.ni, nj = w.nj, nk = w.nk;
+  const double beta = w.beta, time_fac = w.time_fac;
+  for (int m = 0; m < w.nplanes; ++m) {
+    const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
+#pragma omp for schedule(static)
+    for (int j = jlo; j <= jhi; ++j) {
+      const int k = m - j;
+      const std::size_t c0 = b.cell(0, j, k);
+      if (j > 0) neighbour_row(b, 1, c0, ni, -w.st[1], 0, 1.0, beta, t1);
+      if (k > 0) neighbour_row(b, 2, c0, ni, -w.st[2], 0, 1.0, beta, t2);
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t c = c0 + std::size_t(i);
+        double hp = -b.rp[c], hu = -b.ru[c], hv = -b.rv[c], hw = -b.rw[c];
+        if (i > 0) {
+          const std::size_t nb = c - 1;
+          const Q dq = load_d(b, nb);
+          const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][c], b.sy[0][c], b.sz[0][c], b.wf[0][c], beta);
+          const double r = b.rad[0][c];
+          hp += 0.5 * J.p + r * dq.p;
+          hu += 0.5 * J.u + r * dq.u;
+          hv += 0.5 * J.v + r * dq.v;
+          hw += 0.5 * J.w + r * dq.w;
+        }
+        const auto a = std::size_t(i);
+        if (j > 0) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
+        if (k > 0) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
+        const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
+        b.dp[c] = hp / dpp;
+        b.du[c] = hu / duu;
+        b.dv[c] = hv / duu;
+        b.dw[c] = hw / duu;
+      }
+    }
+  }
+}
+
+// Backward sweep: (D + U) dq = D dq*.
+void lusgs_backward(Block& b, const Sweep& w, RowTerms& t1, RowTerms& t2) {
+  const int ni = w.ni, nj = w.nj, nk = w.nk;
+  const double beta = w.beta, time_fac = w.time_fac;
+  const std::ptrdiff_t* st = w.st;
+  for (int m = w.nplanes - 1; m >= 0; --m) {
+    const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
+#pragma omp for schedule(static)
+    for (int j = jhi; j >= jlo; --j) {
+      const int k = m - j;
+      const std::size_t c0 = b.cell(0, j, k);
+      if (j < nj - 1) neighbour_row(b, 1, c0, ni, st[1], st[1], -1.0, beta, t1);
+      if (k < nk - 1) neighbour_row(b, 2, c0, ni, st[2], st[2], -1.0, beta, t2);
+      for (int i = ni - 1; i >= 0; --i) {
+        const std::size_t c = c0 + std::size_t(i);
+        double hp = 0, hu = 0, hv = 0, hw = 0;
+        if (i < ni - 1) {
+          const std::size_t nb = c + 1;
+          const Q dq = load_d(b, nb);
+          const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][nb], b.sy[0][nb], b.sz[0][nb], b.wf[0][nb], beta);
+          const double r = b.rad[0][nb];
+          hp += 0.5 * J.p - r * dq.p;
+          hu += 0.5 * J.u - r * dq.u;
+          hv += 0.5 * J.v - r * dq.v;
+          hw += 0.5 * J.w - r * dq.w;
+        }
+        const auto a = std::size_t(i);
+        if (j < nj - 1) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
+        if (k < nk - 1) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
+        const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
+        b.dp[c] -= hp / dpp;
+        b.du[c] -= hu / duu;
+        b.dv[c] -= hv / duu;
+        b.dw[c] -= hw / duu;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void lusgs_solve(Block& b, const FluidSettings& s, const TimeContext& tc) {
-  const int ni = b.ni, nj = b.nj, nk = b.nk;
-  const double beta = s.beta;
+  const Sweep w{b.ni, b.nj, b.nk, b.nj + b.nk - 1, s.beta, tc.bdf.a0 / tc.dt,
+                {b.stride(0), b.stride(1), b.stride(2)}};
   const double tau_fac = 1.0 + 1.0 / s.cfl;
-  const double time_fac = tc.bdf.a0 / tc.dt;
-  const std::ptrdiff_t st[3] = {b.stride(0), b.stride(1), b.stride(2)};
-  const int nplanes = nj + nk - 1;
 #pragma omp parallel if (b.interior_cells() >= kParallelMinCells)
   {
-    // Diagonal: local pseudo-time step V/dtau = sum(rad)/CFL, plus sum(rad), plus sigma V.
-#pragma omp for schedule(static)
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          const std::size_t c = b.cell(i, j, k);
-          double r = 0;
-          for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(st[d])];
-          b.diag[c] = r * tau_fac + b.sigma[c] * b.vol[c];
-        }
-    // Terms of the j and k neighbours of a row (where the row has them); the cell sums
-    // add them after the i neighbour, in the order d = 0, 1, 2 of a cell-by-cell sweep.
+    lusgs_diagonal(b, w, tau_fac);
     RowTerms t1, t2;
-    t1.resize(std::size_t(ni));
-    t2.resize(std::size_t(ni));
-    // Forward sweep: (D + L) dq* = -R.
-    for (int m = 0; m < nplanes; ++m) {
-      const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
-#pragma omp for schedule(static)
-      for (int j = jlo; j <= jhi; ++j) {
-        const int k = m - j;
-        const std::size_t c0 = b.cell(0, j, k);
-        if (j > 0) neighbour_row(b, 1, c0, ni, -st[1], 0, 1.0, beta, t1);
-        if (k > 0) neighbour_row(b, 2, c0, ni, -st[2], 0, 1.0, beta, t2);
-        for (int i = 0; i < ni; ++i) {
-          const std::size_t c = c0 + std::size_t(i);
-          double hp = -b.rp[c], hu = -b.ru[c], hv = -b.rv[c], hw = -b.rw[c];
-          if (i > 0) {
-            const std::size_t nb = c - 1;
-            const Q dq = load_d(b, nb);
-            const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][c], b.sy[0][c], b.sz[0][c], b.wf[0][c], beta);
-            const double r = b.rad[0][c];
-            hp += 0.5 * J.p + r * dq.p;
-            hu += 0.5 * J.u + r * dq.u;
-            hv += 0.5 * J.v + r * dq.v;
-            hw += 0.5 * J.w + r * dq.w;
-          }
-          const auto a = std::size_t(i);
-          if (j > 0) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
-          if (k > 0) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
-          const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
-          b.dp[c] = hp / dpp;
-          b.du[c] = hu / duu;
-          b.dv[c] = hv / duu;
-          b.dw[c] = hw / duu;
-        }
-      }
-    }
-    // Backward sweep: (D + U) dq = D dq*.
-    for (int m = nplanes - 1; m >= 0; --m) {
-      const int jlo = std::max(0, m - (nk - 1)), jhi = std::min(nj - 1, m);
-#pragma omp for schedule(static)
-      for (int j = jhi; j >= jlo; --j) {
-        const int k = m - j;
-        const std::size_t c0 = b.cell(0, j, k);
-        if (j < nj - 1) neighbour_row(b, 1, c0, ni, st[1], st[1], -1.0, beta, t1);
-        if (k < nk - 1) neighbour_row(b, 2, c0, ni, st[2], st[2], -1.0, beta, t2);
-        for (int i = ni - 1; i >= 0; --i) {
-          const std::size_t c = c0 + std::size_t(i);
-          double hp = 0, hu = 0, hv = 0, hw = 0;
-          if (i < ni - 1) {
-            const std::size_t nb = c + 1;
-            const Q dq = load_d(b, nb);
-            const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][nb], b.sy[0][nb], b.sz[0][nb], b.wf[0][nb], beta);
-            const double r = b.rad[0][nb];
-            hp += 0.5 * J.p - r * dq.p;
-            hu += 0.5 * J.u - r * dq.u;
-            hv += 0.5 * J.v - r * dq.v;
-            hw += 0.5 * J.w - r * dq.w;
-          }
-          const auto a = std::size_t(i);
-          if (j < nj - 1) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
-          if (k < nk - 1) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
-          const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
-          b.dp[c] -= hp / dpp;
-          b.du[c] -= hu / duu;
-          b.dv[c] -= hv / duu;
-          b.dw[c] -= hw / duu;
-        }
-      }
-    }
+    t1.resize(std::size_t(w.ni));
+    t2.resize(std::size_t(w.ni));
+    lusgs_forward(b, w, t1, t2);
+    lusgs_backward(b, w, t1, t2);
   }
 }
 

@@ -19,6 +19,84 @@ namespace {
 Bdf step_bdf(const FluidSolver& s) {
   return bdf_coefficients(s.time_order(), s.settings().dt, s.last_time_step());
 }
+
+GhostContext ghost_context(const FluidSettings& s, double time, int order, const Bdf& bdf,
+                           const ReceiverUpdate& receivers) {
+  GhostContext ctx;
+  ctx.time = time;
+  ctx.order = order;
+  ctx.dt = s.dt;
+  ctx.bdf = bdf;
+  ctx.freestream = {s.freestream_pressure, s.freestream_velocity.x(), s.freestream_velocity.y(),
+                    s.freestream_velocity.z()};
+  ctx.receivers = receivers;
+  return ctx;
+}
+
+// Residual sums of all blocks, evaluated in block order up to the first non-finite one.
+struct ResidualSums {
+  double sp = 0, su = 0;
+  std::size_t cells = 0;
+  int nonfinite = -1;  // the block with a non-finite residual, or -1
+};
+ResidualSums residual_sums(std::vector<Block>& blocks, const FluidSettings& s, const TimeContext& tc) {
+  ResidualSums sum;
+  for (std::size_t n = 0; n < blocks.size(); ++n) {
+    const auto r = compute_residual(blocks[n], s, tc);
+    if (!r.finite) {
+      sum.nonfinite = int(n);
+      return sum;
+    }
+    sum.sp += r.sum_p;
+    sum.su += r.sum_u;
+    sum.cells += r.cells;
+  }
+  return sum;
+}
+
+struct CellIndex {
+  int b = 0, i = 0, j = 0, k = 0;
+};
+// The computed cell with the largest residual (|R_p| + |R_u| + |R_v| + |R_w|) / V.
+CellIndex worst_residual_cell(const std::vector<Block>& blocks) {
+  double worst = -1;
+  CellIndex w;
+  for (std::size_t n = 0; n < blocks.size(); ++n) {
+    const Block& b = blocks[n];
+    for (int k = 0; k < b.nk; ++k)
+      for (int j = 0; j < b.nj; ++j)
+        for (int i = 0; i < b.ni; ++i) {
+          const std::size_t c = b.cell(i, j, k);
+          if (b.iblank[c] != 1) continue;
+          const double r = (std::abs(b.rp[c]) + std::abs(b.ru[c]) + std::abs(b.rv[c]) + std::abs(b.rw[c])) /
+                           b.vol[c];
+          if (r > worst) {
+            worst = r;
+            w = {int(n), i, j, k};
+          }
+        }
+  }
+  return w;
+}
+
+// One relaxation: a Newton-Krylov step (GMRES iterations up to the step's target or the
+// budget, then the final sweep; the residual at the new state is the next iteration's), or an
+// LU-SGS sweep of every block. Returns the work units done.
+int relax_once(std::vector<Block>& blocks, const FluidSettings& s, const TimeContext& tc,
+               const GhostContext& ctx, int budget, double res, StepReport& rep, KrylovWorkspace& ws) {
+  if (s.krylov_dim > 0 && budget >= 2) {
+    const double target = std::max(s.residual_abs, s.residual_drop * rep.residual0);
+    const KrylovStep ks = newton_krylov_step(blocks, s, tc, ctx, std::min(s.krylov_dim, budget - 1), target, ws);
+    ++rep.newton_steps;
+    log::debug(
+        "fluid Newton-Krylov step {}: {} GMRES iterations ({} re-orthogonalised), residual {:.3e}, linear "
+        "estimate {:.3e}",
+        rep.newton_steps, ks.applications - 1, ws.reorthogonalised, res, ks.estimate);
+    return std::max(ks.applications, 1);
+  }
+  for (auto& b : blocks) lusgs_update(b, s, tc);
+  return 1;
+}
 }  // namespace
 
 FluidSolver::FluidSolver(FluidSettings settings)
@@ -158,28 +236,7 @@ void FluidSolver::initialise(const std::function<State(const Vec3& x)>& q0) {
 }
 
 void FluidSolver::update_ghosts() {
-  GhostContext ctx;
-  ctx.time = time_;
-  ctx.order = time_order();
-  ctx.dt = s_.dt;
-  ctx.bdf = step_bdf(*this);
-  ctx.freestream = {s_.freestream_pressure, s_.freestream_velocity.x(), s_.freestream_velocity.y(),
-                    s_.freestream_velocity.z()};
-  ctx.receivers = receivers_;
-  fill_ghost_cells(blocks_, ctx);
-}
-
-double FluidSolver::residual_rms() {
-  update_ghosts();
-  TimeContext tc{time_order(), s_.dt, step_bdf(*this)};
-  double sum = 0;
-  std::size_t cells = 0;
-  for (auto& b : blocks_) {
-    const auto n = compute_residual(b, s_, tc);
-    sum += n.sum_p + n.sum_u;
-    cells += n.cells;
-  }
-  return std::sqrt(sum / double(std::max<std::size_t>(cells, 1)));
+  fill_ghost_cells(blocks_, ghost_context(s_, time_, time_order(), step_bdf(*this), receivers_));
 }
 
 void FluidSolver::fail(const std::string& what, int b, int i, int j, int k, int it) {
@@ -199,34 +256,20 @@ void FluidSolver::fail(const std::string& what, int b, int i, int j, int k, int 
 StepReport FluidSolver::relax(int max_iterations, double t_new) {
   StepReport rep;
   TimeContext tc{time_order(), s_.dt, step_bdf(*this)};
-  GhostContext ctx;
-  ctx.time = t_new;
-  ctx.order = tc.order;
-  ctx.dt = s_.dt;
-  ctx.bdf = tc.bdf;
-  ctx.freestream = {s_.freestream_pressure, s_.freestream_velocity.x(), s_.freestream_velocity.y(),
-                    s_.freestream_velocity.z()};
-  ctx.receivers = receivers_;
+  const GhostContext ctx = ghost_context(s_, t_new, tc.order, tc.bdf, receivers_);
   int work = 0;  // LU-SGS sweeps (each with a residual evaluation) so far
   for (int it = 0;; ++it) {
     if (hook_) hook_(work);
     fill_ghost_cells(blocks_, ctx);
-    double sp = 0, su = 0;
-    std::size_t cells = 0;
-    for (std::size_t n = 0; n < blocks_.size(); ++n) {
-      const auto r = compute_residual(blocks_[n], s_, tc);
-      if (!r.finite) {
-        int i = 0, j = 0, k = 0;
-        find_nonfinite(blocks_[n], i, j, k);
-        fail("non-finite residual (NaN or Inf)", int(n), i, j, k, it);
-      }
-      sp += r.sum_p;
-      su += r.sum_u;
-      cells += r.cells;
+    const ResidualSums sum = residual_sums(blocks_, s_, tc);
+    if (sum.nonfinite >= 0) {
+      int i = 0, j = 0, k = 0;
+      find_nonfinite(blocks_[std::size_t(sum.nonfinite)], i, j, k);
+      fail("non-finite residual (NaN or Inf)", sum.nonfinite, i, j, k, it);
     }
-    const double nc = double(std::max<std::size_t>(cells, 1));
-    const double res = std::sqrt((sp + su) / nc);
-    rep.divergence = std::sqrt(sp / nc) / s_.beta;
+    const double nc = double(std::max<std::size_t>(sum.cells, 1));
+    const double res = std::sqrt((sum.sp + sum.su) / nc);
+    rep.divergence = std::sqrt(sum.sp / nc) / s_.beta;
     if (it == 0) rep.residual0 = res;
     rep.residual = res;
     rep.subiterations = work;
@@ -235,48 +278,12 @@ StepReport FluidSolver::relax(int max_iterations, double t_new) {
       break;
     }
     if (res > s_.divergence_limit * std::max(rep.residual0, 1e-300) && it > 0) {
-      // Cell with the largest residual.
-      double worst = -1;
-      int wb = 0, wi = 0, wj = 0, wk = 0;
-      for (std::size_t n = 0; n < blocks_.size(); ++n) {
-        const Block& b = blocks_[n];
-        for (int k = 0; k < b.nk; ++k)
-          for (int j = 0; j < b.nj; ++j)
-            for (int i = 0; i < b.ni; ++i) {
-              const std::size_t c = b.cell(i, j, k);
-              if (b.iblank[c] != 1) continue;
-              const double r = (std::abs(b.rp[c]) + std::abs(b.ru[c]) + std::abs(b.rv[c]) + std::abs(b.rw[c])) /
-                               b.vol[c];
-              if (r > worst) {
-                worst = r;
-                wb = int(n);
-                wi = i;
-                wj = j;
-                wk = k;
-              }
-            }
-      }
-      fail(fmt::format("runaway residual ({:.3e}, {:.1e} times the first)", res, res / rep.residual0), wb, wi,
-           wj, wk, it);
+      const CellIndex w = worst_residual_cell(blocks_);
+      fail(fmt::format("runaway residual ({:.3e}, {:.1e} times the first)", res, res / rep.residual0), w.b, w.i,
+           w.j, w.k, it);
     }
     if (work >= max_iterations) break;
-    const int budget = max_iterations - work;
-    if (s_.krylov_dim > 0 && budget >= 2) {
-      // Newton-Krylov: GMRES iterations up to the step's target (or the budget), then the
-      // final sweep; the residual at the new state is the next iteration's.
-      const double target = std::max(s_.residual_abs, s_.residual_drop * rep.residual0);
-      const KrylovStep ks =
-          newton_krylov_step(blocks_, s_, tc, ctx, std::min(s_.krylov_dim, budget - 1), target, *krylov_);
-      work += std::max(ks.applications, 1);
-      ++rep.newton_steps;
-      log::debug(
-          "fluid Newton-Krylov step {}: {} GMRES iterations ({} re-orthogonalised), residual {:.3e}, linear "
-          "estimate {:.3e}",
-          rep.newton_steps, ks.applications - 1, krylov_->reorthogonalised, res, ks.estimate);
-    } else {
-      for (auto& b : blocks_) lusgs_update(b, s_, tc);
-      ++work;
-    }
+    work += relax_once(blocks_, s_, tc, ctx, max_iterations - work, res, rep, *krylov_);
   }
   fill_ghost_cells(blocks_, ctx);
   return rep;

@@ -1,5 +1,5 @@
-// Check 7: a vortex leaves through a far-field face without a visible reflection (issue 3's
-// far-field requirement). A compact Gaussian vortex (zero net circulation: stream function
+// Check 7: a vortex leaves through a far-field face without a visible reflection (required:
+// below 1%). A compact Gaussian vortex (zero net circulation: stream function
 // psi = eps R exp(-r^2 / (2 R^2)), u_theta = (eps r / R) exp(-r^2 / (2 R^2)), peak eps e^-1/2 at
 // r = R; pressure p = -(eps^2 / 2) exp(-r^2 / R^2) balances the centripetal acceleration, an
 // exact steady Euler vortex, e.g. Yee, Sandham & Djomehri 1999, J. Comput. Phys. 150:199, for

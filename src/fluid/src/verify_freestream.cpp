@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 #include <random>
 
 #include "flexfly/fluid/solver.hpp"
@@ -42,7 +43,7 @@ FreestreamError run_freestream(int n, int steps, bool variable_step) {
   std::vector<double> phase(g.x.size());
   for (std::size_t m = 0; m < g.x.size(); ++m) {
     dir[m] = Vec3(uni(rng), uni(rng), uni(rng));
-    phase[m] = M_PI * uni(rng);
+    phase[m] = std::numbers::pi * uni(rng);
   }
   solver.set_motion([&](double t, int, const std::vector<Vec3>& ref, std::vector<Vec3>& cur) {
     const Mat3 R = exp_so3(Vec3(0.3, -0.2, 0.5) * std::sin(1.3 * t));

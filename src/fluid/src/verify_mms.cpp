@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "dual2.hpp"
 #include "flexfly/fluid/solver.hpp"
@@ -48,7 +49,7 @@ State source(const Vec3& X, double beta, double re) {
 }
 
 Vec3 curved_map(const Vec3& e) {
-  const double pi = M_PI;
+  const double pi = std::numbers::pi;
   return {e.x() + 0.1 * std::sin(pi * e.y()) * std::sin(pi * e.z()) + 0.15 * e.y(),
           e.y() + 0.1 * std::sin(pi * e.z()) * std::sin(pi * e.x()) + 0.1 * e.z(),
           e.z() + 0.1 * std::sin(pi * e.x()) * std::sin(pi * e.y()) + 0.12 * e.x()};

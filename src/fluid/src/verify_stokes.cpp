@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include <Eigen/Dense>
 
@@ -38,7 +39,7 @@ FluidSolver stokes_layer(const FluidSettings& s, int nj, double ly, double omega
 std::vector<CheckResult> verify_stokes(const SuiteOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const double re = 200, omega = 1.0, k = std::sqrt(omega * re / 2), delta = 1 / k;
-  const double period = 2 * M_PI / omega;
+  const double period = 2 * std::numbers::pi / omega;
   const int nj = opt.full ? 96 : 48, steps_per_period = opt.full ? 200 : 100;
   const double ly = 10 * delta;
   FluidSettings s;

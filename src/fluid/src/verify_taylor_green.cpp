@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "flexfly/fluid/solver.hpp"
 #include "flexfly/fluid/verify.hpp"
@@ -36,7 +37,7 @@ TgLevel run_tg(int n, double re, double t_end, double dt, int cap, double drop) 
   s.residual_drop = drop;
   s.residual_abs = 0;
   FluidSolver solver(s);
-  const double L = 2 * M_PI, h = L / n;
+  const double L = 2 * std::numbers::pi, h = L / n;
   solver.add_block(cartesian_grid(n, n, 1, Vec3::Zero(), Vec3(L, L, h)), "tg");
   for (int d = 0; d < 3; ++d) solver.set_periodic(0, d);
   solver.initialise([&](const Vec3& x) { return tg_exact(x, 0, re); });
@@ -75,7 +76,7 @@ std::vector<CheckResult> verify_taylor_green(const SuiteOptions& opt) {
   const std::vector<int> ns = opt.full ? std::vector<int>{32, 64, 128} : std::vector<int>{16, 32, 64};
   std::vector<TgLevel> lv;
   for (int n : ns) {
-    const double h = 2 * M_PI / n;
+    const double h = 2 * std::numbers::pi / n;
     // Sub-iterations: drop 1e-3 or 60 relaxations (quick). The full variant's 128^2 grid needs
     // more: with 60 the iteration error exceeded the discretisation error there (L2 error 6.5e-4
     // on 128^2 against 2.75e-4 on 64^2).

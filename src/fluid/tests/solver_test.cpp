@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <cstdio>
+#include <numbers>
 #include <omp.h>
 
 #include <algorithm>
@@ -214,7 +215,7 @@ TEST(FluidSolver, ExtrapolatedFirstGuessStartsCloser) {
     s.residual_abs = 1e-11;
     s.extrapolate = extrapolate;
     FluidSolver solver(s);
-    solver.add_block(cartesian_grid(16, 16, 1, Vec3::Zero(), Vec3(2 * M_PI, 2 * M_PI, 0.4)), "box");
+    solver.add_block(cartesian_grid(16, 16, 1, Vec3::Zero(), Vec3(2 * std::numbers::pi, 2 * std::numbers::pi, 0.4)), "box");
     for (int d = 0; d < 3; ++d) solver.set_periodic(0, d);
     solver.initialise([](const Vec3& x) {
       return State{-0.25 * (std::cos(2 * x.x()) + std::cos(2 * x.y())), std::sin(x.x()) * std::cos(x.y()),
@@ -439,7 +440,7 @@ TEST(FluidSolver, CoarseCorrectionKeepsTheSolutionInFewerIterations) {
     s.residual_drop = 1e-12;
     s.residual_abs = 0;
     FluidSolver solver(s);
-    const double L = 2 * M_PI;
+    const double L = 2 * std::numbers::pi;
     solver.add_block(cartesian_grid(n, n, 1, Vec3::Zero(), Vec3(L, L, L / n)), "tg");
     solver.set_periodic(0, 0);
     solver.set_periodic(0, 2);
@@ -478,7 +479,7 @@ TEST(FluidSolver, NewtonKrylovReachesTheLusgsSolution) {
     s.residual_drop = 1e-11;
     s.residual_abs = 0;
     FluidSolver solver(s);
-    const double L = 2 * M_PI;
+    const double L = 2 * std::numbers::pi;
     solver.add_block(cartesian_grid(24, 24, 1, Vec3::Zero(), Vec3(L, L, L / 24)), "tg");
     for (int d = 0; d < 3; ++d) solver.set_periodic(0, d);
     solver.initialise(taylor_green);
@@ -524,7 +525,7 @@ TEST(FluidSolver, SymmetryPlaneMatchesFullDomain) {
     solver.set_bc(0, jmin, half ? sym : wall);
     // psi = sin(2 pi x) sin(pi y) / pi: odd in y.
     solver.initialise([](const Vec3& x) {
-      const double a = 2 * M_PI * x.x(), c = M_PI * x.y();
+      const double a = 2 * std::numbers::pi * x.x(), c = std::numbers::pi * x.y();
       return State{0, std::sin(a) * std::cos(c), -2 * std::cos(a) * std::sin(c), 0};
     });
     for (int k = 0; k < 5; ++k) EXPECT_TRUE(solver.step().converged);

@@ -1,6 +1,7 @@
 #include "flexfly/model/flusi_kinematics.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <fstream>
@@ -135,10 +136,10 @@ FlusiKinematics parse_flusi_kinematics(const std::string& text, const std::strin
   if (e.empty())
     throw InputError(input_message(source, 0, "[kinematics]", "a [kinematics] section with keys",
                                    "none"));
-  double scale = M_PI / 180;  // FLUSI's example files are in degrees
+  double scale = std::numbers::pi / 180;  // FLUSI's example files are in degrees
   if (auto it = e.find("units"); it != e.end()) {
     const std::string u = it->second.value;
-    if (u == "degree" || u == "degrees" || u == "deg") scale = M_PI / 180;
+    if (u == "degree" || u == "degrees" || u == "deg") scale = std::numbers::pi / 180;
     else if (u == "radian" || u == "radians" || u == "rad") scale = 1;
     else throw InputError(input_message(source, it->second.line, "kinematics.units",
                                         "degree or radian", u));

@@ -1,6 +1,7 @@
 #include "flexfly/model/kinematics.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <limits>
@@ -16,19 +17,25 @@ double Kinematics::revolution_angle(double) const {
 double revolving_angle(const RevolvingParams& p, double t) {
   if (t <= 0) return 0;
   const double ta = p.t_accel;
-  if (t < ta) return p.omega * (2 * ta / M_PI) * (1 - std::cos(M_PI * t / (2 * ta)));
-  return p.omega * (2 * ta / M_PI + (t - ta));
+  if (t < ta) return p.omega * (2 * ta / std::numbers::pi) * (1 - std::cos(std::numbers::pi * t / (2 * ta)));
+  return p.omega * (2 * ta / std::numbers::pi + (t - ta));
+}
+
+double revolving_time_at_angle(const RevolvingParams& k, double angle) {
+  const double swept_accel = revolving_angle(k, k.t_accel);
+  if (angle >= swept_accel || k.t_accel <= 0) return k.t_accel + (angle - swept_accel) / k.omega;
+  return 2 * k.t_accel / std::numbers::pi * std::acos(1 - angle * std::numbers::pi / (2 * k.omega * k.t_accel));
 }
 
 double revolving_rate(const RevolvingParams& p, double t) {
   if (t < 0) return 0;
-  if (t < p.t_accel) return p.omega * std::sin(M_PI * t / (2 * p.t_accel));
+  if (t < p.t_accel) return p.omega * std::sin(std::numbers::pi * t / (2 * p.t_accel));
   return p.omega;
 }
 
 double revolving_accel(const RevolvingParams& p, double t) {
   if (t < 0 || t >= p.t_accel) return 0;
-  return p.omega * M_PI / (2 * p.t_accel) * std::cos(M_PI * t / (2 * p.t_accel));
+  return p.omega * std::numbers::pi / (2 * p.t_accel) * std::cos(std::numbers::pi * t / (2 * p.t_accel));
 }
 
 namespace {
@@ -43,7 +50,7 @@ public:
   explicit Revolving(const RevolvingParams& p) : p_(p) {
     require(p.omega > 0 && std::isfinite(p.omega), "omega", "> 0 rad/s", p.omega);
     require(p.t_accel >= 0 && std::isfinite(p.t_accel), "t_accel", ">= 0 s", p.t_accel);
-    require(std::abs(p.aoa) <= M_PI / 2, "aoa", "in [-pi/2, pi/2] rad", p.aoa);
+    require(std::abs(p.aoa) <= std::numbers::pi / 2, "aoa", "in [-pi/2, pi/2] rad", p.aoa);
     require(p.revolutions > 0 && std::isfinite(p.revolutions), "revolutions", "> 0",
             p.revolutions);
     pitch_ = rot_x(p.aoa);
@@ -64,7 +71,7 @@ public:
   }
   double revolution_angle(double t) const override { return revolving_angle(p_, t); }
   double end_time() const override {
-    return p_.t_accel + p_.revolutions * 2 * M_PI / p_.omega;
+    return p_.t_accel + p_.revolutions * 2 * std::numbers::pi / p_.omega;
   }
   std::string kind() const override { return "revolving"; }
 
@@ -75,7 +82,7 @@ private:
 
 void check_stroke(double f, double beta) {
   require(f > 0 && std::isfinite(f), "frequency", "> 0 Hz", f);
-  require(std::abs(beta) <= M_PI / 2, "stroke_plane", "in [-pi/2, pi/2] rad", beta);
+  require(std::abs(beta) <= std::numbers::pi / 2, "stroke_plane", "in [-pi/2, pi/2] rad", beta);
 }
 
 void check_series(const FourierSeries& s, const char* name) {

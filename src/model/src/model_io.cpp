@@ -1,6 +1,7 @@
 #include "flexfly/model/model_io.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -33,7 +34,7 @@ TabulatedParams read_tabulated_angles(const std::string& path, double frequency,
   auto angle = [&](const std::string& name, bool required) {
     if (t.has(name + "_deg")) {
       std::vector<double> v = t.values(name + "_deg");
-      for (double& a : v) a *= M_PI / 180;
+      for (double& a : v) a *= std::numbers::pi / 180;
       return v;
     }
     if (t.has(name + "_rad")) return t.values(name + "_rad");

@@ -1,6 +1,7 @@
 #include "flexfly/model/planform_builders.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +38,7 @@ Planform make_fourier_planform(const FourierOutline& f, const PlanformScale& sca
   std::vector<Vec2> pts(static_cast<std::size_t>(points));
   double ymax = -1e300;
   for (int i = 0; i < points; ++i) {
-    const Vec2 p = f.point(2 * M_PI * i / points);
+    const Vec2 p = f.point(2 * std::numbers::pi * i / points);
     pts[static_cast<std::size_t>(i)] = Vec2(p.y(), p.x());  // x' <- span y, y' <- chord x
     ymax = std::max(ymax, p.y());
   }
@@ -106,7 +107,7 @@ Planform make_beta_planform(const BetaPlanformParams& b, const PlanformScale& sc
   pts.reserve(static_cast<std::size_t>(points) + 2);
   // Trailing edge root -> tip, stations clustered at both ends where the chord changes fastest.
   for (int i = 0; i < points; ++i) {
-    const double rh = 0.5 * (1 - std::cos(M_PI * i / (points - 1)));
+    const double rh = 0.5 * (1 - std::cos(std::numbers::pi * i / (points - 1)));
     pts.emplace_back(rh * scale.R, le - chord(rh));
   }
   // Straight leading edge tip -> root (skip a corner that coincides with the trailing edge).
@@ -119,10 +120,10 @@ Planform make_beta_planform(const BetaPlanformParams& b, const PlanformScale& sc
 Planform make_ellipse_planform(const PlanformScale& scale, int points) {
   check_scale(scale, "ellipse planform");
   check_points(points, "ellipse planform");
-  const double a = 0.5 * scale.R, b = 2 * scale.c_m / M_PI;
+  const double a = 0.5 * scale.R, b = 2 * scale.c_m / std::numbers::pi;
   std::vector<Vec2> pts(static_cast<std::size_t>(points));
   for (int i = 0; i < points; ++i) {
-    const double s = 2 * M_PI * i / points;
+    const double s = 2 * std::numbers::pi * i / points;
     pts[static_cast<std::size_t>(i)] = Vec2(a - a * std::cos(s), -b * std::sin(s));
   }
   return Planform("ellipse", std::move(pts), scale.R);

@@ -1,11 +1,12 @@
 #include "flexfly/model/stroke_angles.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace flexfly::model {
 
 Pose stroke_pose(const StrokeAngles& a, double stroke_plane, const Vec3& hinge, WingSide side) {
-  const Mat3 s = rot_y(stroke_plane) * rot_z(-M_PI / 2);
+  const Mat3 s = rot_y(stroke_plane) * rot_z(-std::numbers::pi / 2);
   const Mat3 rz = rot_z(a.phi.q);
   const Mat3 ry = rot_y(-a.theta.q);
   // Unit axes of the three rotations in stroke-plane components: omega = sum qdot_k e_k.

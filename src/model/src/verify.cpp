@@ -2,6 +2,7 @@
 #include "flexfly/core/paths.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <filesystem>
@@ -26,7 +27,7 @@ constexpr const char* kEllipseSrc =
     "closed form: ellipse with semi-axes a = R/2, b: S = pi a b, S1 = S R/2, S2 = 5 S R^2/16, "
     "S3 = 7 S R^3/32";
 
-// Chapter 2 revolving wing (thesis 2.2.1; DESIGN.md 3).
+// Chapter 2 revolving wing (thesis 2.2.1; design notes 3).
 RevolvingParams chapter2_revolving() {
   RevolvingParams p;
   const double R = 0.0505, cm = 0.0183;
@@ -39,7 +40,7 @@ void ellipse_checks(std::vector<CheckResult>& out, bool full) {
   const PlanformScale sc{0.0505, 0.0183};
   const int n = full ? 32768 : 8192;
   const Planform e = make_ellipse_planform(sc, n);
-  const double a = sc.R / 2, b = 2 * sc.c_m / M_PI, S = M_PI * a * b;
+  const double a = sc.R / 2, b = 2 * sc.c_m / std::numbers::pi, S = std::numbers::pi * a * b;
   const std::string note = fmt::format("polygon of {} vertices on the ellipse", n);
   out.push_back(check_rel("model.planform.ellipse.area", e.area(), S, 1e-6, kEllipseSrc, note));
   out.push_back(check_rel("model.planform.ellipse.S1", e.S1(), S * sc.R / 2, 1e-6, kEllipseSrc,
@@ -83,7 +84,7 @@ void hawkmoth_checks(std::vector<CheckResult>& out, const SuiteOptions& o) {
     const std::string note = fmt::format("hawkmoth2 outline, R = {} m, c_m = {} m", sc.R, sc.c_m);
     out.push_back(check_abs(fmt::format("model.planform.hawkmoth2.r2.R_{:g}mm", sc.R * 1000), p.r2(),
                             0.505, 0.005,
-                            "data/hawkmoth_wing.toml header; issue 2 acceptance", note));
+                            "data/hawkmoth_wing.toml header (r2 = 0.505)", note));
   }
   const Planform p = make_fourier_planform(f, scales[0]);
   const std::string src = "data/hawkmoth_wing.toml header (3 digits)";
@@ -114,8 +115,8 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
   const RevolvingParams rp = chapter2_revolving();
   const auto rev = make_kinematics(rp);
   out.push_back(check_abs("model.kinematics.revolving.sweep_at_taccel_deg",
-                          rev->revolution_angle(rp.t_accel) * 180 / M_PI, 21.7, 0.05,
-                          "DESIGN.md 3 (thesis ch. 2: wing has swept 21.7 deg at T_accel)",
+                          rev->revolution_angle(rp.t_accel) * 180 / std::numbers::pi, 21.7, 0.05,
+                          "thesis 2.2.1, Eq. 2.1: the wing has swept 21.7 deg at T_accel",
                           fmt::format("T_accel = {:.6g} s = 1.64 c_m/U_ref", rp.t_accel)));
   const int ns = full ? 200 : 20;
   std::vector<double> times;
@@ -130,7 +131,7 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
                           "h = 1e-5 T_accel"));
 
   // Flapping: a multi-harmonic stroke with all three angles.
-  FlappingParams fp = harmonic_flapping(26.0, 1.71, 24 * M_PI / 180, M_PI / 2, -50 * M_PI / 180);
+  FlappingParams fp = harmonic_flapping(26.0, 1.71, 24 * std::numbers::pi / 180, std::numbers::pi / 2, -50 * std::numbers::pi / 180);
   fp.phi.a.push_back(0.05);
   fp.phi.b.push_back(-0.03);
   fp.theta = FourierSeries{0.04, {0.05, 0.02, 0.01}, {-0.03, 0.015, 0.0}};
@@ -143,7 +144,7 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
   for (WingSide side : {WingSide::right, WingSide::left}) {
     fp.side = side;
     const auto k = make_kinematics(fp);
-    e = derivative_errors(*k, ft, 1e-5 * T, 1e-3 * 2 * M_PI / T, 1e-3 * 4 * M_PI * M_PI / (T * T));
+    e = derivative_errors(*k, ft, 1e-5 * T, 1e-3 * 2 * std::numbers::pi / T, 1e-3 * 4 * std::numbers::pi * std::numbers::pi / (T * T));
     const char* s = side == WingSide::right ? "right" : "left";
     out.push_back(check_max(fmt::format("model.kinematics.flapping.{}.omega_fd_rel", s), e.omega,
                             1e-6, fd_src, "h = 1e-5 T"));
@@ -166,7 +167,7 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
   const auto tab = make_kinematics(tp);
   std::vector<double> tt;
   for (int i = 0; i < nk; i += (full ? 1 : 4)) tt.push_back(T * (i + 0.5) / nk);
-  e = derivative_errors(*tab, tt, 1e-5 * T, 1e-3 * 2 * M_PI / T, 1e-3 * 4 * M_PI * M_PI / (T * T));
+  e = derivative_errors(*tab, tt, 1e-5 * T, 1e-3 * 2 * std::numbers::pi / T, 1e-3 * 4 * std::numbers::pi * std::numbers::pi / (T * T));
   out.push_back(check_max("model.kinematics.tabulated.omega_fd_rel", e.omega, 1e-6, fd_src,
                           "h = 1e-5 T, times between spline knots"));
   out.push_back(check_max("model.kinematics.tabulated.alpha_fd_rel", e.alpha, 1e-6, fd_src,
@@ -185,7 +186,7 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
 void body_checks(std::vector<CheckResult>& out) {
   const BodyModel b = make_body();
   out.push_back(check_rel("model.body.total_mass_mg", b.total_mass * 1e6, 1591.0, 1e-12,
-                          "Table 4.1 decoded (DESIGN.md 3): 107 + 596 + 818 + 2 x 35 mg"));
+                          "thesis Table 4.1: 107 + 596 + 818 + 2 x 35 mg"));
   // Principal moment about the body axis: sum of m d^2/10 (all centres lie on x_b).
   const BodyParams p;
   const double ixx = (p.head.mass * p.head.diameter * p.head.diameter +

@@ -1,6 +1,7 @@
 #include "flexfly/model/wing_mesh.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <algorithm>
 #include <cmath>
@@ -80,7 +81,7 @@ std::vector<Vec2> envelope(const Planform& p, int stations) {
   }
   std::vector<Vec2> te, le;
   for (int i = 1; i < stations; ++i) {
-    const double s = 0.5 * (1 - std::cos(M_PI * i / stations));
+    const double s = 0.5 * (1 - std::cos(std::numbers::pi * i / stations));
     const ChordStation c = p.station(root.x() + s * (tip.x() - root.x()));
     if (c.intervals == 0) continue;
     te.emplace_back(c.x, c.trailing);
@@ -201,22 +202,12 @@ std::vector<std::array<int, 3>> delaunay(const std::vector<Vec2>& P, int n_real)
   return out;
 }
 
-}  // namespace
-
-WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
-  if (o.span_intervals < 2 || o.span_intervals > 1000)
-    throw InputError(fmt::format("wing mesh: span_intervals must be in [2, 1000], found {}",
-                                 o.span_intervals));
-  if (o.smoothing_sweeps < 0 || o.smoothing_sweeps > 100)
-    throw InputError(fmt::format("wing mesh: smoothing_sweeps must be in [0, 100], found {}",
-                                 o.smoothing_sweeps));
-  const double h = (p.x_max() - p.x_min()) / o.span_intervals;
-  const std::vector<Vec2> env = envelope(p, std::max(400, 8 * o.span_intervals));
-  const PolygonIndex index(env, h);
-  std::vector<Vec2> P = resample(env, h);
-  const int nb = static_cast<int>(P.size());
-  // Interior: triangular lattice, rows h sqrt(3)/2 apart, every other row shifted by h/2.
-  double ymin = 1e300, ymax = -1e300;
+// Interior points on a triangular lattice (rows h sqrt(3)/2 apart, every other row shifted by
+// h/2) inside the outline and clear of it; returns the envelope's y range through ymin, ymax.
+void add_lattice_points(const Planform& p, const std::vector<Vec2>& env, const PolygonIndex& index, double h,
+                        std::vector<Vec2>& P, double& ymin, double& ymax) {
+  ymin = 1e300;
+  ymax = -1e300;
   for (const Vec2& v : env) {
     ymin = std::min(ymin, v.y());
     ymax = std::max(ymax, v.y());
@@ -229,17 +220,13 @@ WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
       if (index.inside(q) && !index.near(q, 0.5 * h)) P.push_back(q);
     }
   }
-  const int n = static_cast<int>(P.size());
-  // Super-triangle around everything.
-  const Vec2 mid(0.5 * (p.x_min() + p.x_max()), 0.5 * (ymin + ymax));
-  const double big = 20 * std::max(p.x_max() - p.x_min(), ymax - ymin);
-  P.push_back(mid + Vec2(-big, -big));
-  P.push_back(mid + Vec2(big, -big));
-  P.push_back(mid + Vec2(0, big));
-  std::vector<std::array<int, 3>> tris = delaunay(P, n);
-  // Keep triangles whose centroid lies inside the outline, except flat slivers made of three
-  // outline points (a Delaunay artefact where the outline is nearly straight: they cover no
-  // area and would spoil the shell elements).
+}
+
+// Triangles whose centroid lies inside the outline, except flat slivers made of three outline
+// points (a Delaunay artefact where the outline is nearly straight: they cover no area and would
+// spoil the shell elements). `nb`: the outline points come first.
+std::vector<std::array<int, 3>> inside_triangles(const std::vector<std::array<int, 3>>& tris,
+                                                 const std::vector<Vec2>& P, const PolygonIndex& index, int nb) {
   std::vector<std::array<int, 3>> kept;
   for (const auto& t : tris) {
     if (!index.inside((P[t[0]] + P[t[1]] + P[t[2]]) / 3.0)) continue;
@@ -250,15 +237,19 @@ WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
     }
     kept.push_back(t);
   }
-  if (kept.empty()) throw SolverError("wing mesh: triangulation of the outline is empty");
-  // Laplacian smoothing of interior points; a sweep that would invert a triangle is undone.
+  return kept;
+}
+
+// Laplacian smoothing of the interior points (nb .. n-1); a sweep that would invert a triangle
+// is undone.
+void smooth(std::vector<Vec2>& P, const std::vector<std::array<int, 3>>& kept, int nb, int n, int sweeps) {
   std::vector<std::vector<int>> nb_of(static_cast<std::size_t>(n));
   for (const auto& t : kept)
     for (int e = 0; e < 3; ++e) {
       nb_of[t[e]].push_back(t[(e + 1) % 3]);
       nb_of[t[e]].push_back(t[(e + 2) % 3]);
     }
-  for (int sweep = 0; sweep < o.smoothing_sweeps; ++sweep) {
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::vector<Vec2> Q(P.begin(), P.begin() + n);
     for (int i = nb; i < n; ++i) {
       if (nb_of[i].empty()) continue;
@@ -271,8 +262,13 @@ WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
     if (!ok) break;
     std::copy(Q.begin(), Q.end(), P.begin());
   }
-  // Drop points no triangle uses (lattice points cut off by the centroid test), renumber.
-  std::vector<int> id(static_cast<std::size_t>(n), -1);
+}
+
+// The mesh of the points that the triangles use (lattice points cut off by the centroid test
+// are dropped), renumbered; `id` maps the old numbers to the new (-1: dropped).
+WingMesh renumbered(const std::vector<Vec2>& P, const std::vector<std::array<int, 3>>& kept, int nb, int n,
+                    std::vector<int>& id) {
+  id.assign(static_cast<std::size_t>(n), -1);
   WingMesh m;
   for (const auto& t : kept)
     for (int v : t)
@@ -282,8 +278,11 @@ WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
         m.boundary.push_back(v < nb ? 1 : 0);
       }
   for (const auto& t : kept) m.triangles.push_back({id[t[0]], id[t[1]], id[t[2]]});
-  m.area_target = std::abs(polygon_area(env));
-  // Outline segments must be triangle edges: count those that are not.
+  return m;
+}
+
+// Outline segments must be triangle edges: the number of those that are not.
+int open_outline_edges(const WingMesh& m, const std::vector<int>& id, int nb) {
   std::map<std::pair<int, int>, int> edge_count;
   for (const auto& t : m.triangles)
     for (int e = 0; e < 3; ++e) {
@@ -295,7 +294,39 @@ WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
     const int a = id[i], b = id[(i + 1) % nb];
     if (a < 0 || b < 0 || !edge_count.count({std::min(a, b), std::max(a, b)})) ++open;
   }
-  m.open_boundary_edges = open;
+  return open;
+}
+
+}  // namespace
+
+WingMesh mesh_planform(const Planform& p, const WingMeshOptions& o) {
+  if (o.span_intervals < 2 || o.span_intervals > 1000)
+    throw InputError(fmt::format("wing mesh: span_intervals must be in [2, 1000], found {}",
+                                 o.span_intervals));
+  if (o.smoothing_sweeps < 0 || o.smoothing_sweeps > 100)
+    throw InputError(fmt::format("wing mesh: smoothing_sweeps must be in [0, 100], found {}",
+                                 o.smoothing_sweeps));
+  const double h = (p.x_max() - p.x_min()) / o.span_intervals;
+  const std::vector<Vec2> env = envelope(p, std::max(400, 8 * o.span_intervals));
+  const PolygonIndex index(env, h);
+  std::vector<Vec2> P = resample(env, h);  // the outline points first
+  const int nb = static_cast<int>(P.size());
+  double ymin, ymax;
+  add_lattice_points(p, env, index, h, P, ymin, ymax);
+  const int n = static_cast<int>(P.size());
+  // Super-triangle around everything.
+  const Vec2 mid(0.5 * (p.x_min() + p.x_max()), 0.5 * (ymin + ymax));
+  const double big = 20 * std::max(p.x_max() - p.x_min(), ymax - ymin);
+  P.push_back(mid + Vec2(-big, -big));
+  P.push_back(mid + Vec2(big, -big));
+  P.push_back(mid + Vec2(0, big));
+  const std::vector<std::array<int, 3>> kept = inside_triangles(delaunay(P, n), P, index, nb);
+  if (kept.empty()) throw SolverError("wing mesh: triangulation of the outline is empty");
+  smooth(P, kept, nb, n, o.smoothing_sweeps);
+  std::vector<int> id;
+  WingMesh m = renumbered(P, kept, nb, n, id);
+  m.area_target = std::abs(polygon_area(env));
+  m.open_boundary_edges = open_outline_edges(m, id, nb);
   return m;
 }
 
@@ -317,8 +348,8 @@ MeshQuality mesh_quality(const WingMesh& m) {
     auto angle = [](double opp, double u, double v) {
       return std::acos(std::clamp((u * u + v * v - opp * opp) / (2 * u * v), -1.0, 1.0));
     };
-    q.min_angle_deg = std::min({q.min_angle_deg, angle(la, lb, lc) * 180 / M_PI,
-                                angle(lb, la, lc) * 180 / M_PI, angle(lc, la, lb) * 180 / M_PI});
+    q.min_angle_deg = std::min({q.min_angle_deg, angle(la, lb, lc) * 180 / std::numbers::pi,
+                                angle(lb, la, lc) * 180 / std::numbers::pi, angle(lc, la, lb) * 180 / std::numbers::pi});
   }
   return q;
 }

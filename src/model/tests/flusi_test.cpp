@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -33,13 +34,13 @@ bi_theta=0;
 
 TEST(Flusi, ParsesFourierFileInDegrees) {
   const FlusiKinematics k = parse_flusi_kinematics(kFile, "test.ini");
-  const double d = M_PI / 180;
+  const double d = std::numbers::pi / 180;
   EXPECT_NEAR(k.phi.a0, 10 * d, 1e-15);
   ASSERT_EQ(k.phi.a.size(), 2u);
   EXPECT_NEAR(k.phi.b[1], -2 * d, 1e-15);  // value continued on the next line
   // Q = a0/2 + sum ai cos + bi sin at tau = 0.25.
-  const double q = 5 + 60 * std::cos(M_PI / 2) + 1 * std::sin(M_PI / 2) + 5 * std::cos(M_PI) -
-                   2 * std::sin(M_PI);
+  const double q = 5 + 60 * std::cos(std::numbers::pi / 2) + 1 * std::sin(std::numbers::pi / 2) + 5 * std::cos(std::numbers::pi) -
+                   2 * std::sin(std::numbers::pi);
   EXPECT_NEAR(k.phi.value(0.25), q * d, 1e-14);
   EXPECT_NEAR(k.alpha.value(0.25), (45 - 50) * d, 1e-14);
 }

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -13,13 +14,22 @@ TEST(Revolving, SweepAndRateAtTAccel) {
   RevolvingParams p;
   p.t_accel = 1.64 * 0.0183 / (104.41 * 0.0505);
   const auto k = make_kinematics(p);
-  EXPECT_NEAR(k->revolution_angle(p.t_accel) * 180 / M_PI, 21.7, 0.05);
-  EXPECT_NEAR(k->revolution_angle(p.t_accel), 2 * p.omega * p.t_accel / M_PI, 1e-14);
+  EXPECT_NEAR(k->revolution_angle(p.t_accel) * 180 / std::numbers::pi, 21.7, 0.05);
+  EXPECT_NEAR(k->revolution_angle(p.t_accel), 2 * p.omega * p.t_accel / std::numbers::pi, 1e-14);
   EXPECT_NEAR(k->pose(p.t_accel).omega.z(), p.omega, 1e-12);
-  EXPECT_NEAR(k->pose(0.5 * p.t_accel).omega.z(), p.omega * std::sin(M_PI / 4), 1e-12);
-  EXPECT_NEAR(k->pose(0).alpha.z(), p.omega * M_PI / (2 * p.t_accel), 1e-9);
+  EXPECT_NEAR(k->pose(0.5 * p.t_accel).omega.z(), p.omega * std::sin(std::numbers::pi / 4), 1e-12);
+  EXPECT_NEAR(k->pose(0).alpha.z(), p.omega * std::numbers::pi / (2 * p.t_accel), 1e-9);
   EXPECT_EQ(k->pose(2 * p.t_accel).alpha.norm(), 0.0);
-  EXPECT_NEAR(k->end_time(), p.t_accel + 3 * 2 * M_PI / p.omega, 1e-15);
+  EXPECT_NEAR(k->end_time(), p.t_accel + 3 * 2 * std::numbers::pi / p.omega, 1e-15);
+}
+
+TEST(Revolving, TimeAtAngleInvertsEq21) {
+  RevolvingParams p;
+  p.t_accel = 1.64 * 0.0183 / (104.41 * 0.0505);
+  for (double t : {0.0, 0.1 * p.t_accel, 0.7 * p.t_accel, p.t_accel, 3 * p.t_accel, 0.1})
+    EXPECT_NEAR(revolving_time_at_angle(p, revolving_angle(p, t)), t, 1e-12) << t;
+  p.t_accel = 0;  // impulsive start
+  EXPECT_NEAR(revolving_time_at_angle(p, std::numbers::pi), std::numbers::pi / p.omega, 1e-15);
 }
 
 TEST(Revolving, FrameAtStartAndAoA) {
@@ -57,7 +67,7 @@ TEST(Stroke, ZeroAnglesFrameAndPositiveSenses) {
 }
 
 TEST(Stroke, LeftWingIsTheMirrorImage) {
-  FlappingParams p = harmonic_flapping(26, 1.71, 0.4, M_PI / 2, -0.8);
+  FlappingParams p = harmonic_flapping(26, 1.71, 0.4, std::numbers::pi / 2, -0.8);
   p.hinge = Vec3(0.001, -0.003, 0.002);
   const auto r = make_kinematics(p);
   p.side = WingSide::left;
@@ -75,7 +85,7 @@ TEST(Stroke, LeftWingIsTheMirrorImage) {
 }
 
 TEST(Flapping, DerivativesMatchCentralDifferences) {
-  FlappingParams p = harmonic_flapping(26, 1.71, 0.4, M_PI / 2, -0.8);
+  FlappingParams p = harmonic_flapping(26, 1.71, 0.4, std::numbers::pi / 2, -0.8);
   p.theta = FourierSeries{0.1, {0.05, 0.02}, {-0.03, 0.01}};
   const auto k = make_kinematics(p);
   const double T = 1 / 26.0;
@@ -93,9 +103,9 @@ TEST(Tabulated, SplineInterpolatesSamplesAndIsPeriodic) {
   for (int i = 0; i < 10; ++i) {
     const double tau = 0.05 + 0.09 * i + 0.004 * (i % 3);  // uneven, span < 1
     p.phase.push_back(tau);
-    p.phi.push_back(std::sin(2 * M_PI * tau));
-    p.theta.push_back(0.1 * std::cos(4 * M_PI * tau));
-    p.alpha.push_back(1 + 0.5 * std::sin(2 * M_PI * tau + 0.3));
+    p.phi.push_back(std::sin(2 * std::numbers::pi * tau));
+    p.theta.push_back(0.1 * std::cos(4 * std::numbers::pi * tau));
+    p.alpha.push_back(1 + 0.5 * std::sin(2 * std::numbers::pi * tau + 0.3));
   }
   const auto k = make_kinematics(p);
   for (std::size_t i = 0; i < p.phase.size(); ++i)

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 #include <filesystem>
@@ -35,13 +36,13 @@ TEST(ModelIo, OutlineCsvGivesTheScaledPolygon) {
 TEST(ModelIo, TabulatedAnglesInDegrees) {
   std::string text = "phase,phi_deg,alpha_deg\n";
   for (int i = 0; i < 8; ++i)
-    text += fmt::format("{},{},{}\n", i / 8.0, 60 * std::cos(2 * M_PI * i / 8.0), 90.0);
+    text += fmt::format("{},{},{}\n", i / 8.0, 60 * std::cos(2 * std::numbers::pi * i / 8.0), 90.0);
   const TabulatedParams p = read_tabulated_angles(temp_file("angles.csv", text), 26, 0.4);
   ASSERT_EQ(p.phase.size(), 8u);
-  EXPECT_NEAR(p.phi[0], M_PI / 3, 1e-15);
+  EXPECT_NEAR(p.phi[0], std::numbers::pi / 3, 1e-15);
   EXPECT_EQ(p.theta[3], 0.0);
   const auto k = make_kinematics(p);
-  EXPECT_NEAR(k->angles(0).alpha.q, M_PI / 2, 1e-14);
+  EXPECT_NEAR(k->angles(0).alpha.q, std::numbers::pi / 2, 1e-14);
 }
 
 TEST(ModelIo, MeshWritesAsVtp) {

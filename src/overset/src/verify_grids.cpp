@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flexfly/core/units.hpp"
 #include "flexfly/overset/assembly.hpp"
 #include "flexfly/overset/hawkmoth.hpp"
 #include "flexfly/overset/output.hpp"
@@ -16,7 +17,6 @@ namespace {
 
 constexpr const char* kFluentSrc =
     "ANSYS Fluent User's Guide, mesh quality: equiangle skewness above 0.95 is unusable";
-constexpr double kDeg = std::numbers::pi / 180;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -111,7 +111,7 @@ void check_assembly(const SuiteOptions& opt, std::vector<CheckResult>& rows) {
     const std::vector<Block> blocks{asmb.block(0), asmb.block(1)};
     rows.push_back(check_max(
         fmt::format("overset.assembly.hawkmoth_aoa40_rev{}.orphans", angle),
-        double(r.total_orphans), 0, "requirement: every fringe cell has a donor (issue 7)",
+        double(r.total_orphans), 0, "requirement: every fringe cell has a donor",
         fmt::format("{} + {} cells; moving-grid step: wing regenerated and its structures built "
                     "{:.3f} s, assembly {:.3f} s (background structures built once, {:.3f} s); "
                     "{}", blocks[0].cells(), blocks[1].cells(), t_wing,

@@ -8,7 +8,7 @@
 #include "flexfly/overset/donor_search.hpp"
 #include "flexfly/overset/quality.hpp"
 #include "flexfly/overset/wing_grid.hpp"
-#include "test_grids.hpp"
+#include "../src/warped_block.hpp"
 
 using namespace flexfly;
 using namespace flexfly::overset;
@@ -30,7 +30,7 @@ TEST(Background, StretchedAxisReachesTheFarField) {
   EXPECT_NEAR(x[x.size() / 2 + 1] - x[x.size() / 2], 0.1, 1e-12);
 }
 
-// Over the thicknesses a case may ask for (cfd.wing_thickness; the 1-2 % and beyond).
+// Over the thicknesses a case may ask for (cfd.wing_thickness: 1-2 % of the chord and beyond).
 TEST(WingGrid, EllipseWingHasPositiveJacobians) {
   const auto p = model::make_ellipse_planform({0.0505, 0.0183}, 512);
   for (double thickness : {0.005, 0.01, 0.015, 0.02, 0.04}) {
@@ -53,7 +53,7 @@ TEST(WingGrid, EllipseWingHasPositiveJacobians) {
 }
 
 TEST(DonorSearch, TreeAgreesWithBruteForce) {
-  const Block b = test::warped_block(7, 0.2, 5);
+  const Block b = warped_block(7, 0.2, 5);
   const auto c = cell_centres(b);
   const DonorSearch ds(b, c);
   std::mt19937_64 rng(7);

@@ -2,6 +2,7 @@
 // averaged over 0-180 deg and 720-1080 deg, for both coefficient fits: the table of
 // docs/quasisteady.md. Run from the repository root: build-*/src/quasisteady/quasisteady_revolving_table
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -21,10 +22,10 @@ int main() {
     const BladeElementModel be(p, qp);
     for (double deg : {10.0, 20.0, 40.0, 60.0}) {
       model::RevolvingParams rp;
-      rp.aoa = deg * M_PI / 180;
+      rp.aoa = deg * std::numbers::pi / 180;
       const auto k = model::make_kinematics(rp);
       const TimeSeries ts = simulate(*k, be, time_grid(0, k->end_time(), 20000), {rp.omega});
-      const PhaseAverage u = phase_average(ts, 0, M_PI), s = phase_average(ts, 4 * M_PI, 6 * M_PI);
+      const PhaseAverage u = phase_average(ts, 0, std::numbers::pi), s = phase_average(ts, 4 * std::numbers::pi, 6 * std::numbers::pi);
       fmt::print("{:16s} {:3.0f}  {:9.3f} {:9.3f} {:12.3f} {:12.3f}\n", fit_name(fit), deg, u.cv,
                  u.ch, s.cv, s.ch);
     }

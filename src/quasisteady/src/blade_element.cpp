@@ -1,6 +1,7 @@
 #include "flexfly/quasisteady/blade_element.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -77,7 +78,7 @@ WingLoads BladeElementModel::loads(const Pose& pose) const {
     if (p_.rotational && omega_span != 0) {
       const double x0 = le_first ? s.leading / s.chord : -s.trailing / s.chord;
       const double crot = p_.rotational_coefficient >= 0 ? p_.rotational_coefficient
-                                                         : M_PI * (0.75 - x0);
+                                                         : std::numbers::pi * (0.75 - x0);
       const double sign = le_first ? 1.0 : -1.0;
       const Vec3 f = crot * rho * vc.norm() * s.chord * s.m[0] * omega_span * sign * ez;
       w.rotational += f;
@@ -88,7 +89,7 @@ WingLoads BladeElementModel::loads(const Pose& pose) const {
       const Vec3 pm(s.r_centroid, 0.5 * (s.leading + s.trailing), 0);
       const Vec3 vp = pose.point_velocity(pm), ap = pose.point_acceleration(pm);
       const double dvn = ap.dot(ez) + vp.dot(pose.omega.cross(ez));
-      const Vec3 f = -rho * M_PI / 4 * s.chord * s.m[0] * dvn * ez;
+      const Vec3 f = -rho * std::numbers::pi / 4 * s.chord * s.m[0] * dvn * ez;
       w.added_mass += f;
       w.torque_base += (R * pm).cross(f);
     }

@@ -2,6 +2,7 @@
 #include "flexfly/core/paths.hpp"
 
 #include <fmt/format.h>
+#include <numbers>
 
 #include <cmath>
 #include <filesystem>
@@ -47,7 +48,7 @@ void steady_checks(std::vector<CheckResult>& out, bool full) {
     for (double deg : {10.0, 20.0, 40.0, 60.0}) {
       model::RevolvingParams rp;
       rp.t_accel = 1.64 * 0.0183 / (rp.omega * 0.0505);
-      rp.aoa = deg * M_PI / 180;
+      rp.aoa = deg * std::numbers::pi / 180;
       const auto k = model::make_kinematics(rp);
       CoefficientReference ref;
       ref.omega = rp.omega;
@@ -102,7 +103,7 @@ void term_checks(std::vector<CheckResult>& out) {
   p.omega = Vec3(q, 0, Omega);
   p.alpha = Vec3(0, q * Omega, 0);
   const WingLoads l = be.loads(p);
-  const double frot = M_PI * (0.75 - 0.25) * rho * q * Omega * c * c * R * R / 2;
+  const double frot = std::numbers::pi * (0.75 - 0.25) * rho * q * Omega * c * c * R * R / 2;
   out.push_back(check_rel("quasisteady.rotational.rectangle", l.rotational.dot(p.rotation.col(2)),
                           frot, 1e-12,
                           "Sane & Dickinson 2002 (J. Exp. Biol. 205, 1087): F_rot = C_rot rho "
@@ -117,7 +118,7 @@ void term_checks(std::vector<CheckResult>& out) {
   pa.omega = Vec3(0, 0, 30);
   pa.alpha = Vec3(0, 0, 2.0e4);
   const WingLoads la = be.loads(pa);
-  const double fam = rho * M_PI / 4 * c * c * 2.0e4 * std::sin(a) * R * R / 2;
+  const double fam = rho * std::numbers::pi / 4 * c * c * 2.0e4 * std::sin(a) * R * R / 2;
   out.push_back(check_rel("quasisteady.added_mass.rectangle",
                           la.added_mass.dot(pa.rotation.col(2)), fam, 1e-12,
                           "flat-plate added mass rho pi c^2/4 per span (Sane & Dickinson 2002): "
@@ -130,7 +131,7 @@ void term_checks(std::vector<CheckResult>& out) {
 //   Q   = 1/2 rho C_D(alpha) S3 phi' |phi'|        (added mass off),
 // the lift reversing with the stroke because the wing does not flip.
 void flapping_checks(std::vector<CheckResult>& out) {
-  const double R = 0.05, c = 0.015, rho = 1.225, alpha = 50 * M_PI / 180;
+  const double R = 0.05, c = 0.015, rho = 1.225, alpha = 50 * std::numbers::pi / 180;
   const model::Planform rect = rectangle(R, c);
   model::FlappingParams fp = model::harmonic_flapping(26.0, 1.71, 0.0, alpha, 0.0);
   const auto k = model::make_kinematics(fp);
@@ -145,7 +146,7 @@ void flapping_checks(std::vector<CheckResult>& out) {
     const double t = (i + 0.41) / (24 * fp.frequency);
     const model::StrokeAngles a = k->angles(t);
     const double fz = 0.5 * rho * cf.lift * S2 * a.phi.dq * std::abs(a.phi.dq) +
-                      rho * M_PI / 4 * c * c * R * R / 2 * a.phi.ddq * std::sin(alpha) *
+                      rho * std::numbers::pi / 4 * c * c * R * R / 2 * a.phi.ddq * std::sin(alpha) *
                           std::cos(alpha);
     const double q = 0.5 * rho * cf.drag * S3 * a.phi.dq * std::abs(a.phi.dq);
     const Pose p = k->pose(t);
@@ -167,7 +168,7 @@ void power_checks(std::vector<CheckResult>& out) {
   const model::Planform wing = hawkmoth(0.0488, 0.0186);
   const WingInertia wi = plate_inertia_for_mass(wing, 35e-6);
   model::FlappingParams fp =
-      model::harmonic_flapping(26.0, 1.71, 24 * M_PI / 180, M_PI / 2, -50 * M_PI / 180);
+      model::harmonic_flapping(26.0, 1.71, 24 * std::numbers::pi / 180, std::numbers::pi / 2, -50 * std::numbers::pi / 180);
   fp.theta = model::FourierSeries{0.0, {0.1}, {0.05}};
   const auto k = model::make_kinematics(fp);
   const double T = 1 / fp.frequency, h = 1e-6 * T;

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -44,7 +45,7 @@ TEST(BladeElement, SteadyRevolutionLiftUpDragBack) {
   EXPECT_GT(l.power, 0);
   // Mirror: rotating the other way with the leading edge first again gives the same lift.
   Pose m;
-  m.rotation = rot_z(M_PI) * rot_x(0.7);
+  m.rotation = rot_z(std::numbers::pi) * rot_x(0.7);
   m.omega = Vec3(0, 0, 100);
   EXPECT_NEAR(be.loads(m).force.z(), l.force.z(), 1e-12 * l.force.z());
 }
@@ -91,7 +92,7 @@ TEST(BladeElement, LeftWingLoadsAreTheMirrorImage) {
   // Flapping with all three angles and every term on: the left wing's force is the mirror of
   // the right wing's, its torque the mirror of a pseudo-vector, its power the same.
   const BladeElementModel be(hawkmoth(), {});
-  model::FlappingParams fp = model::harmonic_flapping(26, 1.71, 0.4, M_PI / 2, -0.8);
+  model::FlappingParams fp = model::harmonic_flapping(26, 1.71, 0.4, std::numbers::pi / 2, -0.8);
   fp.theta = model::FourierSeries{0.05, {0.1}, {0.04}};
   fp.hinge = Vec3(0.002, -0.004, 0.001);
   const auto right = model::make_kinematics(fp);

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -9,21 +10,21 @@ using namespace flexfly;
 using namespace flexfly::quasisteady;
 
 TEST(Coefficients, BermanWangHawkmoth) {
-  const Coefficients c = translational_coefficients(CoefficientFit::berman_wang2007, M_PI / 4);
+  const Coefficients c = translational_coefficients(CoefficientFit::berman_wang2007, std::numbers::pi / 4);
   EXPECT_NEAR(c.lift, 1.678, 1e-15);
   EXPECT_NEAR(c.drag, 0.5 * (0.07 + 3.06), 1e-15);
   EXPECT_NEAR(translational_coefficients(CoefficientFit::berman_wang2007, 0).drag, 0.07, 1e-15);
-  EXPECT_NEAR(translational_coefficients(CoefficientFit::berman_wang2007, M_PI / 2).drag, 3.06,
+  EXPECT_NEAR(translational_coefficients(CoefficientFit::berman_wang2007, std::numbers::pi / 2).drag, 3.06,
               1e-15);
 }
 
 TEST(Coefficients, DickinsonPeakNearFortyFiveDegrees) {
   // C_L peaks where 2.13 a - 7.2 = 90 deg, i.e. a = 45.6 deg, at 0.225 + 1.58.
   const Coefficients c =
-      translational_coefficients(CoefficientFit::dickinson1999, (97.2 / 2.13) * M_PI / 180);
+      translational_coefficients(CoefficientFit::dickinson1999, (97.2 / 2.13) * std::numbers::pi / 180);
   EXPECT_NEAR(c.lift, 1.805, 1e-12);
   EXPECT_NEAR(translational_coefficients(CoefficientFit::dickinson1999, 0).drag,
-              1.92 - 1.55 * std::cos(-9.82 * M_PI / 180), 1e-15);
+              1.92 - 1.55 * std::cos(-9.82 * std::numbers::pi / 180), 1e-15);
 }
 
 TEST(Coefficients, NamesRoundTrip) {

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include <cmath>
 
@@ -18,16 +19,16 @@ TEST(Simulate, RevolvingRunPhaseAverages) {
   const TimeSeries ts = simulate(*k, be, time_grid(0, k->end_time(), 2000), {rp.omega});
   ASSERT_EQ(ts.samples.size(), 2001u);
   EXPECT_NEAR(ts.samples.back().revolution_angle,
-              2 * rp.omega * rp.t_accel / M_PI + 6 * M_PI, 1e-9);
+              2 * rp.omega * rp.t_accel / std::numbers::pi + 6 * std::numbers::pi, 1e-9);
   const Coefficients c = translational_coefficients(CoefficientFit::berman_wang2007, rp.aoa);
-  const PhaseAverage steady = phase_average(ts, 4 * M_PI, 6 * M_PI);
+  const PhaseAverage steady = phase_average(ts, 4 * std::numbers::pi, 6 * std::numbers::pi);
   // hawkmoth2 reaches 0.2 mm inboard of the pivot, where the span-axis velocity reverses.
   const model::StripMoments in = p.strip(p.x_min(), 0.0);
   EXPECT_NEAR(steady.cv, c.lift * (p.S2() - 2 * in.m[2]) / p.S2(), 1e-9);
   EXPECT_NEAR(steady.ch, c.drag * (p.S3() - 2 * in.m[3]) / p.S3(), 1e-9);
-  const PhaseAverage early = phase_average(ts, 0, M_PI);
+  const PhaseAverage early = phase_average(ts, 0, std::numbers::pi);
   EXPECT_LT(early.cv, steady.cv * 1.5);  // finite and comparable during acceleration
   EXPECT_GT(early.duration, 0);
-  EXPECT_THROW(phase_average(ts, 0, 8 * M_PI), InputError);
-  EXPECT_EQ(TimeSeries::columns().size(), TimeSeries::row(ts.samples[0]).size());
+  EXPECT_THROW(phase_average(ts, 0, 8 * std::numbers::pi), InputError);
+  EXPECT_EQ(csv_columns().size(), csv_row(ts.samples[0]).size());
 }

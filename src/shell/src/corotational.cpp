@@ -14,6 +14,17 @@ Mat3 element_frame(const std::array<Vec3, 3>& x) {
   return t;
 }
 
+Tri2 set_reference_geometry(CrReference& r, const std::array<Vec3, 3>& x) {
+  r.frame0 = element_frame(x);
+  const Vec3 xc = (x[0] + x[1] + x[2]) / 3;
+  Tri2 xy;
+  for (int i = 0; i < 3; ++i) {
+    r.local0[i] = r.frame0.transpose() * (x[i] - xc);
+    xy[i] = r.local0[i].head<2>();
+  }
+  return xy;
+}
+
 Mat3 so3_left_jacobian_inverse(const Vec3& theta) {
   const double a = theta.norm();
   const Mat3 k = skew(theta);
@@ -35,23 +46,30 @@ struct Kinematics {
   Mat39 g;                      // spin of the frame, local components, per node translation
 };
 
-// Spin matrix g: (local) angular velocity of the element frame = g * (dx1, dx2, dx3).
-Mat39 spin_matrix(const std::array<Vec3, 3>& x, const Mat3& t) {
-  const Vec3 e1 = t.col(0), e2 = t.col(1);
-  const Vec3 x21 = x[1] - x[0], x31 = x[2] - x[0];
-  const double twoa = x21.cross(x31).norm(), l12 = x21.norm();
+// The layout of the spin matrix (and of its derivatives) from its pieces: rows 1 and 2 from
+// the coefficients of x31 and x21, row 3 from e2 / l12.
+Mat39 spin_layout(const Vec3& pa, const Vec3& qa, const Vec3& pb, const Vec3& qb,
+                  const Vec3& e2l) {
   Mat39 g = Mat39::Zero();
-  const Vec3 pa = x31.cross(e2) / twoa, qa = e2.cross(x21) / twoa;
-  const Vec3 pb = x31.cross(e1) / twoa, qb = e1.cross(x21) / twoa;
   g.block<1, 3>(0, 0) = (pa + qa).transpose();
   g.block<1, 3>(0, 3) = -pa.transpose();
   g.block<1, 3>(0, 6) = -qa.transpose();
   g.block<1, 3>(1, 0) = -(pb + qb).transpose();
   g.block<1, 3>(1, 3) = pb.transpose();
   g.block<1, 3>(1, 6) = qb.transpose();
-  g.block<1, 3>(2, 0) = -e2.transpose() / l12;
-  g.block<1, 3>(2, 3) = e2.transpose() / l12;
+  g.block<1, 3>(2, 0) = -e2l.transpose();
+  g.block<1, 3>(2, 3) = e2l.transpose();
   return g;
+}
+
+// Spin matrix g: (local) angular velocity of the element frame = g * (dx1, dx2, dx3).
+Mat39 spin_matrix(const std::array<Vec3, 3>& x, const Mat3& t) {
+  const Vec3 e1 = t.col(0), e2 = t.col(1);
+  const Vec3 x21 = x[1] - x[0], x31 = x[2] - x[0];
+  const double twoa = x21.cross(x31).norm(), l12 = x21.norm();
+  const Vec3 pa = x31.cross(e2) / twoa, qa = e2.cross(x21) / twoa;
+  const Vec3 pb = x31.cross(e1) / twoa, qb = e1.cross(x21) / twoa;
+  return spin_layout(pa, qa, pb, qb, e2 / l12);
 }
 
 // Derivative of the spin matrix along a unit translation of node n in direction k: the
@@ -77,16 +95,7 @@ Mat39 spin_matrix_derivative(const std::array<Vec3, 3>& x, const Mat3& t, int n,
   const Vec3 dpb = (d31.cross(e1) + x31.cross(de1)) / twoa - r * pb;
   const Vec3 dqb = (de1.cross(x21) + e1.cross(d21)) / twoa - r * qb;
   const Vec3 de2l = de2 / l12 - e2 * (dl / (l12 * l12));
-  Mat39 dg = Mat39::Zero();
-  dg.block<1, 3>(0, 0) = (dpa + dqa).transpose();
-  dg.block<1, 3>(0, 3) = -dpa.transpose();
-  dg.block<1, 3>(0, 6) = -dqa.transpose();
-  dg.block<1, 3>(1, 0) = -(dpb + dqb).transpose();
-  dg.block<1, 3>(1, 3) = dpb.transpose();
-  dg.block<1, 3>(1, 6) = dqb.transpose();
-  dg.block<1, 3>(2, 0) = -de2l.transpose();
-  dg.block<1, 3>(2, 3) = de2l.transpose();
-  return dg;
+  return spin_layout(dpa, dqa, dpb, dqb, de2l);
 }
 
 // Directional derivative of J_l^{-1}(theta) = I - K/2 + c(a) K^2 (K = [theta]x, a = |theta|)

@@ -6,6 +6,7 @@
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/core/newton.hpp"
 
 namespace flexfly::shell {
 
@@ -157,53 +158,84 @@ int DynamicSolver::step(double dt, const ShellLoads& loads_next, const FrameMoti
   return it;
 }
 
+// The Newton loop of both schemes. `residual(dq, k, res)` evaluates the scheme's residual at
+// the configuration q(n) + dq (with its tangent pieces in k) and returns the force it is
+// measured against; `iteration_matrix(k)` turns the tangent into the scheme's iteration matrix.
+template <class Residual, class IterationMatrix>
+int DynamicSolver::newton_loop(double dt, const ShellLoads& loads, const FrameMotion& frame,
+                               const char* scheme, Residual&& residual,
+                               IterationMatrix&& iteration_matrix) {
+  // Predictor: the last converged configuration. One that extrapolates the accelerations can
+  // throw the stiff, light rotation DOFs far off.
+  VecX dq = VecX::Zero(model_.num_dofs());
+  VecX res;
+  SpMat k;
+  double ref = 0, energy0 = 0;
+  const newton::Result result = newton::iterate(
+      {0, opt_.max_iterations, false},
+      [&](int it) {
+        ref = residual(dq, k, res);
+        log::debug("shell dynamics: step {}, iteration {}, relative residual {:.3e}",
+                   nsteps_ + 1, it, res.norm() / ref);
+      },
+      [&](int it) {
+        if (res.norm() <= opt_.tolerance * ref || res.norm() == 0 || converged_energy(it, energy0))
+          return newton::Verdict::converged;
+        return res.allFinite() ? newton::Verdict::iterate : newton::Verdict::failed;
+      },
+      [&](int) {
+        if (needs_factorization(dt, loads, frame)) {
+          iteration_matrix(k);
+          if (opt_.symmetric_tangent) k = 0.5 * (k + SpMat(k.transpose()));
+          model_.apply_constraints(k);
+          solver_.factorize(k, "shell dynamics Newton");
+        }
+        VecX d = solver_.solve(res);
+        limit_rotation(d);
+        return d;
+      },
+      [&](int it, const VecX& d) {
+        model_.apply_increment(d);
+        dq += d;
+        model_.zero_fixed(dq);
+        last_energy_ = std::abs(d.dot(res));
+        if (it == 0) energy0 = last_energy_;
+        return newton::Verdict::iterate;
+      });
+  if (!result.converged)
+    throw SolverError(fmt::format("shell dynamics ({}): Newton did not converge in step {} (t = "
+                                  "{:.6g} s, dt = {:.3g} s)", scheme, nsteps_ + 1, t_ + dt, dt));
+  return result.iterations;
+}
+
 int DynamicSolver::step_alpha(double dt, const ShellLoads& loads1, const FrameMotion& frame1) {
   const double r = opt_.rho_inf;
   const double am = (2 * r - 1) / (r + 1), af = r / (r + 1);
   const double gamma = 0.5 - am + af, beta = 0.25 * (1 - am + af) * (1 - am + af);
   const VecX v0 = v_, a0 = a_, g0 = g_;
-  // Predictor: the last converged configuration (Newmark's a and v follow from dq = 0). A
-  // predictor that extrapolates a0 can throw the stiff, light rotation DOFs far off.
-  VecX dq = VecX::Zero(model_.num_dofs());
   VecX a1, v1, g1;
-  SpMat k;
-  double energy0 = 0;
-  for (int it = 0; it <= opt_.max_iterations; ++it) {
-    a1 = (dq - dt * v0 - dt * dt * (0.5 - beta) * a0) / (beta * dt * dt);
-    v1 = v0 + dt * ((1 - gamma) * a0 + gamma * a1);
-    model_.zero_fixed(a1);
-    model_.zero_fixed(v1);
-    forces(loads1, frame1, v1, g1, &k, gamma / (beta * dt));
-    const VecX inertia = m_ * ((1 - am) * a1 + am * a0);
-    VecX res = -(inertia + (1 - af) * g1 + af * g0);
-    model_.zero_fixed(res);
-    const double ref = std::max({inertia.norm(), g1.norm() + 1e-300, (g1 - g0).norm()});
-    log::debug("shell dynamics: step {}, iteration {}, relative residual {:.3e}", nsteps_ + 1, it,
-               res.norm() / ref);
-    if (res.norm() <= opt_.tolerance * ref || res.norm() == 0 || converged_energy(it, energy0)) {
-      v_ = v1;
-      a_ = a1;
-      g_ = g1;
-      return it;
-    }
-    if (it == opt_.max_iterations || !res.allFinite()) break;
-    if (needs_factorization(dt, loads1, frame1)) {
-      k *= (1 - af);
-      k += ((1 - am) / (beta * dt * dt)) * m_;
-      if (opt_.symmetric_tangent) k = 0.5 * (k + SpMat(k.transpose()));
-      model_.apply_constraints(k);
-      solver_.factorize(k, "shell dynamics Newton");
-    }
-    VecX d = solver_.solve(res);
-    limit_rotation(d);
-    model_.apply_increment(d);
-    dq += d;
-    model_.zero_fixed(dq);
-    last_energy_ = std::abs(d.dot(res));
-    if (it == 0) energy0 = last_energy_;
-  }
-  throw SolverError(fmt::format("shell dynamics (generalised-alpha): Newton did not converge in "
-                                "step {} (t = {:.6g} s, dt = {:.3g} s)", nsteps_ + 1, t_ + dt, dt));
+  const int it = newton_loop(
+      dt, loads1, frame1, "generalised-alpha",
+      [&](const VecX& dq, SpMat& k, VecX& res) {
+        // Newmark's a and v of the configuration.
+        a1 = (dq - dt * v0 - dt * dt * (0.5 - beta) * a0) / (beta * dt * dt);
+        v1 = v0 + dt * ((1 - gamma) * a0 + gamma * a1);
+        model_.zero_fixed(a1);
+        model_.zero_fixed(v1);
+        forces(loads1, frame1, v1, g1, &k, gamma / (beta * dt));
+        const VecX inertia = m_ * ((1 - am) * a1 + am * a0);
+        res = -(inertia + (1 - af) * g1 + af * g0);
+        model_.zero_fixed(res);
+        return std::max({inertia.norm(), g1.norm() + 1e-300, (g1 - g0).norm()});
+      },
+      [&](SpMat& k) {
+        k *= (1 - af);
+        k += ((1 - am) / (beta * dt * dt)) * m_;
+      });
+  v_ = v1;
+  a_ = a1;
+  g_ = g1;
+  return it;
 }
 
 int DynamicSolver::step_wilson(double dt, const ShellLoads& loads1, const FrameMotion& frame1) {
@@ -213,51 +245,31 @@ int DynamicSolver::step_wilson(double dt, const ShellLoads& loads1, const FrameM
   const auto r_saved = model_.rotations();
   const ShellLoads loads_t = blend(loads_, loads1, th);
   const FrameMotion frame_t = blend(frame_, frame1, th);
-  VecX dq = VecX::Zero(model_.num_dofs());  // predictor: the converged configuration
   VecX at, vt, g;
-  SpMat k;
-  double energy0 = 0;
-  for (int it = 0; it <= opt_.max_iterations; ++it) {
-    at = 6 / (tau * tau) * (dq - tau * v0) - 2 * a0;
-    vt = v0 + 0.5 * tau * (a0 + at);
-    model_.zero_fixed(at);
-    model_.zero_fixed(vt);
-    forces(loads_t, frame_t, vt, g, &k, 3 / tau);
-    const VecX inertia = m_ * at;
-    VecX res = -(inertia + g);
-    model_.zero_fixed(res);
-    const double ref = std::max({inertia.norm(), g.norm() + 1e-300});
-    log::debug("shell dynamics: step {}, iteration {}, relative residual {:.3e}", nsteps_ + 1, it,
-               res.norm() / ref);
-    if (res.norm() <= opt_.tolerance * ref || res.norm() == 0 || converged_energy(it, energy0)) {
-      // Back from t + theta dt to t + dt along the linear acceleration.
-      const VecX a1 = a0 + (at - a0) / th;
-      const VecX v1 = v0 + 0.5 * dt * (a0 + a1);
-      VecX dq1 = dt * v0 + dt * dt / 6 * (2 * a0 + a1);
-      model_.zero_fixed(dq1);
-      model_.set_state(u_saved, r_saved);
-      model_.apply_increment(dq1);
-      v_ = v1;
-      a_ = a1;
-      return it;
-    }
-    if (it == opt_.max_iterations || !res.allFinite()) break;
-    if (needs_factorization(dt, loads_t, frame_t)) {
-      k += (6 / (tau * tau)) * m_;
-      if (opt_.symmetric_tangent) k = 0.5 * (k + SpMat(k.transpose()));
-      model_.apply_constraints(k);
-      solver_.factorize(k, "shell dynamics Newton");
-    }
-    VecX d = solver_.solve(res);
-    limit_rotation(d);
-    model_.apply_increment(d);
-    dq += d;
-    model_.zero_fixed(dq);
-    last_energy_ = std::abs(d.dot(res));
-    if (it == 0) energy0 = last_energy_;
-  }
-  throw SolverError(fmt::format("shell dynamics (Wilson-theta): Newton did not converge in step "
-                                "{} (t = {:.6g} s, dt = {:.3g} s)", nsteps_ + 1, t_ + dt, dt));
+  const int it = newton_loop(
+      dt, loads_t, frame_t, "Wilson-theta",
+      [&](const VecX& dq, SpMat& k, VecX& res) {
+        at = 6 / (tau * tau) * (dq - tau * v0) - 2 * a0;
+        vt = v0 + 0.5 * tau * (a0 + at);
+        model_.zero_fixed(at);
+        model_.zero_fixed(vt);
+        forces(loads_t, frame_t, vt, g, &k, 3 / tau);
+        const VecX inertia = m_ * at;
+        res = -(inertia + g);
+        model_.zero_fixed(res);
+        return std::max({inertia.norm(), g.norm() + 1e-300});
+      },
+      [&](SpMat& k) { k += (6 / (tau * tau)) * m_; });
+  // Back from t + theta dt to t + dt along the linear acceleration.
+  const VecX a1 = a0 + (at - a0) / th;
+  const VecX v1 = v0 + 0.5 * dt * (a0 + a1);
+  VecX dq1 = dt * v0 + dt * dt / 6 * (2 * a0 + a1);
+  model_.zero_fixed(dq1);
+  model_.set_state(u_saved, r_saved);
+  model_.apply_increment(dq1);
+  v_ = v1;
+  a_ = a1;
+  return it;
 }
 
 }  // namespace flexfly::shell

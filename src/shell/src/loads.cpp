@@ -63,13 +63,4 @@ ShellLoads loads_from_global_forces(const ShellModel& model, const std::vector<V
   return l;
 }
 
-ShellLoads loads_from_pressure_jump(const ShellModel& model, const std::vector<double>& jump) {
-  if (jump.size() != static_cast<std::size_t>(model.num_elements()))
-    throw InputError(fmt::format("shell coupling: expected one pressure jump per element ({}), "
-                                 "found {}", model.num_elements(), jump.size()));
-  ShellLoads l;
-  l.pressure = jump;
-  return l;
-}
-
 }  // namespace flexfly::shell

@@ -22,13 +22,7 @@ ShellModel::ShellModel(ShellMesh mesh, ModelOptions options)
     const auto& tri = mesh_.triangles[e];
     const std::array<Vec3, 3> x = {mesh_.nodes[tri[0]], mesh_.nodes[tri[1]], mesh_.nodes[tri[2]]};
     CrReference& r = ref_[e];
-    r.frame0 = element_frame(x);
-    const Vec3 xc = (x[0] + x[1] + x[2]) / 3;
-    Tri2 xy;
-    for (int i = 0; i < 3; ++i) {
-      r.local0[i] = r.frame0.transpose() * (x[i] - xc);
-      xy[i] = r.local0[i].head<2>();
-    }
+    const Tri2 xy = set_reference_geometry(r, x);
     const Material& mat = mesh_.materials[mesh_.material[e]];
     const Vec3 dl = r.frame0.transpose() * mat.direction.normalized();
     const bool isotropic = mat.E1 == mat.E2 && std::abs(mat.G12 - mat.E1 / (2 * (1 + mat.nu12))) <= 1e-12 * mat.G12;

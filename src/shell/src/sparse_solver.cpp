@@ -58,6 +58,4 @@ VecX SparseSolver::solve(const VecX& b) const {
   return impl_->cholesky ? VecX(impl_->llt.solve(b)) : VecX(impl_->lu.solve(b));
 }
 
-bool SparseSolver::used_cholesky() const { return impl_->cholesky; }
-
 }  // namespace flexfly::shell

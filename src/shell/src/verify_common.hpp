@@ -11,8 +11,6 @@
 
 namespace flexfly::shell::detail {
 
-inline const double kPi = std::acos(-1.0);
-
 // Index of the node closest to p.
 inline int node_near(const ShellMesh& m, const Vec3& p) {
   int best = 0;

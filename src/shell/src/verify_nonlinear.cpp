@@ -1,6 +1,7 @@
 // Geometrically nonlinear verification: the cantilever strip rolled up by an end moment and
 // bent by an end shear force (Sze, Liu & Lo 2004, Finite Elem. Anal. Des. 40:1551-1569).
 #include <cmath>
+#include <numbers>
 
 #include "flexfly/shell/loads.hpp"
 #include "flexfly/shell/static_solver.hpp"
@@ -9,8 +10,6 @@
 
 namespace flexfly::shell {
 namespace {
-
-using detail::kPi;
 
 const char* kSze = "Sze, Liu & Lo 2004, Finite Elem. Anal. Des. 40:1551-1569";
 
@@ -54,7 +53,7 @@ std::vector<CheckResult> verify_large_deflection(const SuiteOptions& opt) {
     const double len = 12;
     const int nx = opt.full ? 48 : 24, ny = 1;
     Strip s = make_strip(len, nx, ny);
-    const double mmax = 2 * kPi * ei / len;
+    const double mmax = 2 * std::numbers::pi * ei / len;
     // Moment about -y: the strip curls up towards +z.
     const ShellLoads loads = tip_load(s, 4, -mmax);
     StaticOptions so;

@@ -1,6 +1,6 @@
-// Verification of the wing structural model (issue 4, "wing model builder"): the virtual
-// bending test of Combes & Daniel (2003a) on plates of known EI, the wing's mass from the
-// assembled mass matrices, and the anisotropy a wing without veins shows (none).
+// Verification of the wing structural model built from a planform: the virtual bending test of
+// Combes & Daniel (2003a) on plates of known EI, the wing's mass from the assembled mass
+// matrices, and the anisotropy a wing without veins shows (none).
 #include <fmt/format.h>
 
 #include <cmath>

@@ -11,13 +11,7 @@ using namespace flexfly::shell;
 namespace {
 CrReference make_ref(const std::array<Vec3, 3>& x) {
   CrReference r;
-  r.frame0 = element_frame(x);
-  const Vec3 xc = (x[0] + x[1] + x[2]) / 3;
-  Tri2 xy;
-  for (int i = 0; i < 3; ++i) {
-    r.local0[i] = r.frame0.transpose() * (x[i] - xc);
-    xy[i] = r.local0[i].head<2>();
-  }
+  const Tri2 xy = set_reference_geometry(r, x);
   const Mat3 q = plane_stress_matrix(Material::isotropic(1e6, 0.3, 1), 0.0);
   r.stiffness = shell_stiffness(xy, 0.05 * q, 0.05 * 0.05 * 0.05 / 12 * q, 0.01);
   return r;

@@ -41,9 +41,7 @@ public:
   // Validates the model for dynamics (every node needs mass and rotary inertia).
   explicit Dynamics(Model model, DynamicsOptions options = {});
 
-  const Structure& structure() const { return structure_; }
   const Model& model() const { return structure_.model(); }
-  const DynamicsOptions& options() const { return options_; }
 
   // Accelerations consistent with the equations of motion for the given loads (call once
   // before the first step, and after changing velocities by hand).

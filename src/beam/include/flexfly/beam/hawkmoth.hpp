@@ -14,11 +14,12 @@
 #include <array>
 
 #include "flexfly/beam/state.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::beam {
 
 struct HawkmothBodyParams {
-  // Masses, kg (Table 4.1 as decoded in DESIGN.md: measurements of Hedrick & Daniel 2006).
+  // Masses, kg (Table 4.1 as decoded in the design notes: measurements of Hedrick & Daniel 2006).
   double head_mass = 107e-6;
   double thorax_mass = 596e-6;
   double abdomen_mass = 818e-6;   // includes the joint region
@@ -59,7 +60,7 @@ struct HawkmothBodyParams {
 
   // Pose: thoracic angle from the horizon (nose up), static abdominal flexion (active flexion,
   // +-15 deg in the thesis; + raises the abdomen tip dorsally), centre-of-mass position.
-  double thoracic_angle = 40.0 * M_PI / 180;
+  double thoracic_angle = 40.0 * kDeg;
   double abdominal_flexion = 0;
   Vec3 com_position = Vec3::Zero();
 };

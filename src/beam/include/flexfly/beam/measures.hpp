@@ -16,8 +16,6 @@ Vec3 linear_momentum(const Model& m, const State& s);
 // About the global origin: sum x_i x m_i v_i + R_i J_i R_i^T omega_i.
 Vec3 angular_momentum(const Model& m, const State& s);
 double kinetic_energy(const Model& m, const State& s);
-// Potential of uniform gravity g: -sum m_i g . x_i.
-double gravity_potential(const Model& m, const State& s, const Vec3& g);
 
 // The body's motion seen as rigid: centre of mass, its velocity, angular velocity from the
 // angular momentum about the CoM (omega = I^-1 H), and, from the resultant of `loads` (external

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "flexfly/core/rotation.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::beam {
 
@@ -65,7 +66,7 @@ struct PdGains {
 
 struct PdTarget {
   double x = 0, z = 0;            // m
-  double pitch = 40.0 * M_PI / 180;  // rad (the thesis's initial thoracic angle)
+  double pitch = 40.0 * kDeg;  // rad (the thesis's initial thoracic angle)
 };
 
 class PdController {
@@ -77,7 +78,6 @@ public:
   // Once per period: O_w = K_P e + K_D de/dt (+ K_I * sum of e * period). The integral is
   // accumulated only while no output is saturated (conditional integration against windup).
   KinematicsChange update(const PeriodAverage& avg);
-  const PdTarget& target() const { return target_; }
   const Eigen::Vector3d& integral() const { return integral_; }
 
 private:

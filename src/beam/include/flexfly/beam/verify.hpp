@@ -1,7 +1,7 @@
 #pragma once
-// Verification suite of the beam solver (`flexfly verify beam`), checks 1-5 of issue 5:
-// large-rotation statics, natural frequencies, conservation in free flight, and the rigid
-// hawkmoth body. Quick variant when options.full is false.
+// Verification suite of the beam solver (`flexfly verify beam`): large-rotation statics,
+// natural frequencies, conservation in free flight, and the rigid hawkmoth body. Quick variant
+// when options.full is false.
 #include <vector>
 
 #include "flexfly/core/check.hpp"

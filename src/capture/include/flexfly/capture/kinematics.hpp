@@ -5,7 +5,7 @@
 //   (forward), z_h = global Z (up), y_h = z_h x x_h (to the left).
 // stroke-plane frame s = h rotated by the stroke plane angle beta about y_h:
 //   R_s = R_h rot_y(beta), so x_s points forward and down by beta, z_s is the stroke plane normal.
-// wing frame w (DESIGN.md 3): x' span axis base -> tip, y' chordwise toward the leading edge,
+// wing frame w (design notes 3): x' span axis base -> tip, y' chordwise toward the leading edge,
 //   z' = x' x y'. Relative to the stroke-plane frame (right wing):
 //   R_sw = rot_z(phi) rot_x(-theta) R0 rot_x(alpha),  R0 = rot_z(-pi/2) (x' -> -y_s, y' -> x_s),
 //   phi positional angle (tip forward > 0), theta elevation (tip above the stroke plane > 0),
@@ -31,7 +31,7 @@ Mat3 stroke_plane_frame(const Mat3& heading, double stroke_plane_angle);
 Mat3 body_frame(const Vec3& head, const Vec3& dorsal, const Vec3& tail);
 
 // Q(t) = a0/2 + sum_k a_k cos(2 pi k f t) + b_k sin(2 pi k f t): the convention of the FLUSI/WABBIT
-// kinematics files (DESIGN.md 3).
+// kinematics files (design notes 3).
 struct FourierSeries {
   double frequency = 0;  // Hz
   double a0 = 0;

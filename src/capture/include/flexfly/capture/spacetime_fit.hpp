@@ -1,6 +1,6 @@
 #pragma once
 // Least-squares space-time fit of the wing displacement in wing coordinates, thesis Eqs. 3.1-3.3
-// (read x^i y^i there as x^i y^j; DESIGN.md 3):
+// (read x^i y^i there as x^i y^j; design notes 3):
 //   f(x, y, t) = sum_{i,j,k} a1(i,j,k) cos(k pi t / T) x^i y^j + a2(i,j,k) sin(k pi t / T) x^i y^j
 // one such sum per displacement component (u, v, w). x and y enter scaled, x/x_scale and
 // y/y_scale, so that the columns are of order one. The sin column of k = 0 is identically zero

@@ -2,7 +2,8 @@
 // The rigid revolving hawkmoth wing computed by the fluid solver on overset grids (thesis
 // ch. 2, Fig. 2.3, Tables 2.1-2.2): an O-H wing grid (overset/wing_grid) in a Cartesian
 // background, Eq. 2.1 kinematics (model/kinematics), C_v and C_h against revolution angle and
-// their phase averages (DESIGN.md 3).
+// their phase averages (design notes 3). One shape with every simulation (core/simulation.hpp):
+// RevolvingWingCfd::step() computes, observers write.
 //
 // Two ways to move the grids (`rotating_background`):
 //  - true (default): the background turns with the wing about the revolution axis. The whole
@@ -13,21 +14,22 @@
 //    (`swept_core` required); the assembly is redone at every step.
 // Either way with `swept_core`, the steady phase (720-1080 deg), where the wing meets the wake
 // of its earlier revolutions, keeps that wake on the fine core.
-#include <atomic>
-#include <functional>
+#include <chrono>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "flexfly/cfd/overset_flow.hpp"
 #include "flexfly/core/scales.hpp"
+#include "flexfly/core/time_series.hpp"
 #include "flexfly/model/kinematics.hpp"
 #include "flexfly/model/planform.hpp"
 #include "flexfly/overset/background_grid.hpp"
 #include "flexfly/overset/block.hpp"
 #include "flexfly/overset/stencil.hpp"
 #include "flexfly/overset/wing_grid.hpp"
-#include "flexfly/quasisteady/simulate.hpp"
 
 namespace flexfly::cfd {
 
@@ -54,8 +56,8 @@ struct RevolvingCfdSettings {
   bool swept_core = false;
   double dt = 0.05;              // physical time step, c_m / U_ref
   double dt_after = 0;           // > 0: the step from dt_after_angle on (reached by at most doubling)
-  double dt_after_angle = M_PI;  // rad
-  double end_angle = M_PI;       // revolution angle at which the run stops (rad)
+  double dt_after_angle = std::numbers::pi;  // rad
+  double end_angle = std::numbers::pi;       // revolution angle at which the run stops (rad)
   double beta = 5;               // artificial compressibility
   double cfl = 1e3;              // pseudo-time CFL
   int max_subiterations = 30;    // per physical step
@@ -66,13 +68,8 @@ struct RevolvingCfdSettings {
   int overlap_layers = 0;        // extra overlap of the computed regions (OversetSettings)
   bool implicit_coupling = true; // q_f at every residual evaluation (OversetFlowSettings)
   bool extrapolate = false;      // first guess of a step 2 q(n) - q(n-1) (FluidSettings)
-  std::string output_dir;        // "" writes nothing
-  std::vector<double> flow_vtk_angles;  // revolution angles (rad) at which to write the flow
-  int checkpoint_steps = 0;      // write a checkpoint every this many steps (0: at the end only)
+  std::string failure_dir;       // where the fluid solver leaves its state when it fails ("": none)
   std::string restart;           // checkpoint file to start from ("" = from rest)
-  // Set (from a signal handler, say) to stop early: the run ends after the step in progress,
-  // writes its checkpoint and returns with `stopped`.
-  const std::atomic<bool>* stop = nullptr;
 };
 
 // The viscous (skin-friction) part of C_v and C_h; the rest is the pressure's. NaN where unknown
@@ -82,20 +79,13 @@ struct ViscousShare {
   double ch = std::numeric_limits<double>::quiet_NaN();
 };
 
-struct RevolvingCfdResult {
-  quasisteady::TimeSeries series;  // per step: forces (SI), C_v, C_h (same definitions as QS)
-  std::vector<ViscousShare> viscous;  // per step, beside `series`
-  std::optional<ViscousShare> unsteady_viscous, steady_viscous;  // phase averages, as below
-  std::vector<int> subiterations;  // per step
-  std::vector<double> residual;    // per step, at the last sub-iteration
-  std::optional<quasisteady::PhaseAverage> unsteady, steady;  // 0-180 and 720-1080 deg
-  std::size_t wing_cells = 0, background_cells = 0;
-  double wall_seconds = 0, assembly_seconds = 0;
-  double step_seconds = 0;     // wall time in the physical steps only (no setup, no output)
-  int assemblies = 0, steps = 0;
-  std::size_t orphans = 0;     // at the last assembly
-  std::string assembly_summary;
-  bool stopped = false;        // ended by `stop` before end_angle
+// What a step leaves: the wing's loads (SI, C_v and C_h as the quasi-steady model defines them)
+// and how the step converged.
+struct RevolvingSample {
+  ForceSample loads;
+  ViscousShare viscous;
+  int subiterations = 0;  // 0 for the sample of the initial (or restart) state
+  double residual = 0;    // at the last sub-iteration
 };
 
 // The background around `wing_grid` (metres, at revolution angle 0, turning about global Z
@@ -108,18 +98,78 @@ overset::BackgroundSettings revolving_background(const overset::Block& wing_grid
 // Scales of the fluid solver for the case: length c_m, velocity U_ref = Omega R.
 Scales revolving_scales(const model::Planform& wing, const model::RevolvingParams& k, double rho, double nu);
 
-// Called after every step with the new sample, its viscous share, the step number and the
-// sub-iterations it took.
-using RevolvingStepCallback = std::function<void(const quasisteady::Sample& sample, const ViscousShare& viscous,
-                                                 int step, int subiterations, double residual)>;
+// The rigid revolving wing in the fluid: participants are the wing and background grids in the
+// overset flow and the Eq. 2.1 kinematics that turn them. Construction builds the grids, the
+// overset assembly and the state at rest (or the checkpoint's, `settings.restart`). Output is
+// written by observers (revolving_output.hpp); nothing here writes a file.
+class RevolvingWingCfd {
+public:
+  // `earlier`: the samples of the run a restart continues (those before the checkpoint's time
+  // are kept in history(), so that phase averages can span the restart).
+  RevolvingWingCfd(const model::Planform& wing, const model::RevolvingParams& kinematics, double rho, double nu,
+                   const RevolvingCfdSettings& settings, const std::vector<RevolvingSample>& earlier = {});
+  RevolvingWingCfd(const RevolvingWingCfd&) = delete;  // the grid motion refers to this object
+  RevolvingWingCfd& operator=(const RevolvingWingCfd&) = delete;
 
-// Runs the case. `earlier`: samples of the run a restart continues (kept in the result's series,
-// so that phase averages can span the restart), with their viscous shares (`earlier_viscous`:
-// as many, or empty for unknown).
-RevolvingCfdResult run_revolving_cfd(const model::Planform& wing, const model::RevolvingParams& kinematics,
-                                     double rho, double nu, const RevolvingCfdSettings& s,
-                                     const RevolvingStepCallback& on_step = {},
-                                     const std::vector<quasisteady::Sample>& earlier = {},
-                                     const std::vector<ViscousShare>& earlier_viscous = {});
+  bool finished() const;
+  // One physical step: the time step's schedule, the grids turned to t(n+1) and the fluid's
+  // dual-time sub-iterations (OversetFlow::step), then the wall loads sampled.
+  void step();
+
+  const std::vector<RevolvingSample>& history() const { return history_; }
+  const RevolvingSample& latest() const { return history_.back(); }
+  double angle() const { return history_.back().loads.revolution_angle; }  // rad
+  const fluid::FluidSolver& solver() const { return flow_.solver(); }
+  const OversetFlow& flow() const { return flow_; }
+  int wing_block() const { return wing_block_; }
+  int background_block() const { return background_block_; }
+  const Scales& scales() const { return scales_; }
+  const model::RevolvingParams& kinematics() const { return kin_; }
+  const RevolvingCfdSettings& settings() const { return s_; }
+  double wing_length() const { return R_; }   // m
+  int steps() const { return steps_; }        // taken by this run (a restart counts from 0)
+  double step_seconds() const { return step_seconds_; }  // wall time in the physical steps only
+  double wall_seconds() const;                // since construction began
+
+private:
+  void build_grids(const model::Planform& wing);
+  void restart(const std::vector<RevolvingSample>& earlier);
+  void grow_time_step();
+  RevolvingSample sample(int subiterations, double residual) const;
+
+  std::chrono::steady_clock::time_point start_;
+  model::RevolvingParams kin_;
+  RevolvingCfdSettings s_;
+  Scales scales_;
+  double rho_, R_, S2_, S3_;
+  OversetFlow flow_;
+  int wing_block_ = 0;
+  int background_block_ = 0;
+  std::vector<RevolvingSample> history_;
+  int steps_ = 0;
+  double step_seconds_ = 0;
+};
+
+// The phase averages of a run (docs/cfd.md): the unsteady phase 0-180 deg and the steady phase
+// 720-1080 deg, each only where the history covers all of it, with their viscous shares.
+struct RevolvingAverages {
+  std::optional<PhaseAverage> unsteady, steady;
+  std::optional<ViscousShare> unsteady_viscous, steady_viscous;
+};
+RevolvingAverages phase_averages(const std::vector<RevolvingSample>& history);
+
+// What a run cost. A revolution at the steady rate Omega takes 2 pi / (Omega dt t_ref) steps of
+// the final step size: the wall time per step times that (a run that covers only the
+// acceleration would otherwise extrapolate from its slow start).
+struct RevolvingRunCost {
+  int steps = 0;
+  double subiterations_per_step = 0;
+  double wall_seconds = 0, wall_seconds_per_step = 0;
+  double steps_per_revolution = 0, wall_seconds_per_revolution = 0;
+  int assemblies = 0;
+  double assembly_seconds = 0;
+  std::size_t orphans = 0;  // at the last assembly
+};
+RevolvingRunCost run_cost(const RevolvingWingCfd& sim);
 
 }  // namespace flexfly::cfd

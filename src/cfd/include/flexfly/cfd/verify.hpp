@@ -1,5 +1,5 @@
 #pragma once
-// Flow checks of the overset system (issue 7), part of `flexfly verify overset`: a free stream
+// Flow checks of the overset system, part of `flexfly verify overset`: a free stream
 // through overlapping moving blocks, a Taylor-Green vortex on a background plus a rotated
 // overlapping block against the single-grid solution.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The one conversion between SI and the fluid solver's non-dimensional units (DESIGN.md 3):
+// The one conversion between SI and the fluid solver's non-dimensional units (design notes 3):
 // length c_m, velocity U_ref, density rho, time c_m / U_ref, pressure rho U_ref^2.
 
 namespace flexfly {

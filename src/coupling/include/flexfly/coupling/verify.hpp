@@ -1,5 +1,5 @@
 #pragma once
-// Verification suite of the coupling layer (`flexfly verify coupling`): issue 5 check 6, free
+// Verification suite of the coupling layer (`flexfly verify coupling`): free
 // flight of the hawkmoth body with quasi-steady aerodynamics and the PD controller.
 #include <vector>
 

@@ -76,7 +76,7 @@ struct Block {
   // Volume source (when FluidSettings::source is set), per unit volume.
   std::vector<double> sp, su, sv, sw;
   // Overset/fortified-solution hooks (Eq. 2.3): sigma (q_f - q) enters residual and diagonal.
-  // iblank: 1 = computed, 0 = hole, -1 = fringe (set by the overset layer, a later issue).
+  // iblank: 1 = computed, 0 = hole, -1 = fringe (set by the overset layer).
   std::vector<double> sigma, pf, uf, vf, wfort;
   std::vector<std::int8_t> iblank;
 

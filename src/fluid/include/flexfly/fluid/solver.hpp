@@ -88,8 +88,6 @@ public:
 
   // Fill the ghost cells of all blocks from the boundary conditions (at the current time).
   void update_ghosts();
-  // Compute the residual of all blocks without relaxing (diagnostics, tests).
-  double residual_rms();
 
   // Checkpoint: the full state (time, step, node levels, volumes, solution levels), binary.
   void write_checkpoint(const std::string& path) const;

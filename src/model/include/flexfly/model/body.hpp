@@ -1,10 +1,10 @@
 #pragma once
 // Rigid body of the hawkmoth: head, thorax and abdomen as solid ellipsoids of revolution along
 // the body axis x_b (x_b forward, y_b left, z_b up), touching end to end, origin at the thorax
-// centre. Masses from Table 4.1 as decoded in DESIGN.md 3 (1591 mg in all = head 107 + thorax
+// centre. Masses from Table 4.1 as decoded in design notes 3 (1591 mg in all = head 107 + thorax
 // 596 + abdomen 818 + two wings of 35 mg).
 //
-// Segment lengths and diameters: the thesis does not give them (DESIGN.md 3). The defaults are
+// Segment lengths and diameters: the thesis does not give them (design notes 3). The defaults are
 // ASSUMED values of an adult Manduca sexta of about 45 mm body length (head 6, thorax 13,
 // abdomen 26 mm); they give densities of 0.7-1.0 mg/mm^3. They are inputs: replace them with
 // measured values when a cited source is at hand.

@@ -2,7 +2,7 @@
 // Prescribed wing kinematics: each gives the wing-base pose (flexfly::Pose: rotation, position,
 // velocity, acceleration, omega, alpha; omega and alpha in global components) evaluated in
 // closed form directly from the time t (s). Three kinds: revolving (thesis ch. 2, Eq. 2.1 as
-// DESIGN.md 3 reads it), flapping (Fourier series of the stroke angles, ch. 3-4), tabulated
+// design notes 3 reads it), flapping (Fourier series of the stroke angles, ch. 3-4), tabulated
 // (periodic spline through samples of the stroke angles).
 #include <memory>
 #include <string>
@@ -33,7 +33,7 @@ public:
   virtual std::string kind() const = 0;
 };
 
-// Revolving wing (thesis ch. 2.2.1, Eq. 2.1 as DESIGN.md 3 reads it):
+// Revolving wing (thesis ch. 2.2.1, Eq. 2.1 as design notes 3 reads it):
 //   omega(t) = Omega sin(pi t / (2 T_accel)) for 0 <= t < T_accel, Omega after; at rest for t < 0.
 //   psi(t)   = Omega (2 T_accel / pi) (1 - cos(pi t / (2 T_accel)))  (t < T_accel),
 //              Omega (2 T_accel / pi + t - T_accel)                  (t >= T_accel),
@@ -83,6 +83,8 @@ std::unique_ptr<Kinematics> make_kinematics(const KinematicsParams& p);
 double revolving_angle(const RevolvingParams& p, double t);     // psi (rad)
 double revolving_rate(const RevolvingParams& p, double t);      // omega (rad/s)
 double revolving_accel(const RevolvingParams& p, double t);     // d omega/dt (rad/s^2)
+// Eq. 2.1 inverted: the time (s) at which the wing has swept `angle` (rad, >= 0).
+double revolving_time_at_angle(const RevolvingParams& p, double angle);
 
 // Harmonic flapping: phi = -(amplitude/2) cos(2 pi f t) (t = 0: wing at the back, start of the
 // downstroke, phi rising), alpha = alpha_mid + alpha_amp sin(2 pi f t), theta = 0; all in rad.

@@ -1,5 +1,5 @@
 #pragma once
-// Wing planform in the wing frame (DESIGN.md 3): x' spanwise from the wing base (origin) to the
+// Wing planform in the wing frame (design notes 3): x' spanwise from the wing base (origin) to the
 // tip, y' chordwise with the leading edge on the +y' side, z' = x' cross y' normal to the
 // undeformed planform. A planform is a closed, counter-clockwise polygon in the x'y' plane
 // (metres); all its properties are the exact moments of that polygon.

@@ -1,5 +1,5 @@
 #pragma once
-// The ways to make a wing planform (DESIGN.md 3, issue 2): a polar Fourier outline, an outline
+// The ways to make a wing planform (design notes 3): a polar Fourier outline, an outline
 // point list, Ellington's beta-distribution planform, and an ellipse (for verification).
 // Every builder scales the shape to the case's wing length R and mean chord c_m: the span
 // (base to tip, along x') to R, the chord affinely (y' multiplied by one factor) so that the

@@ -28,7 +28,6 @@ public:
   // Returns whether a visit returned true.
   bool query(const Vec3& p, const std::function<bool(int)>& visit) const;
   std::size_t size() const { return boxes_.size(); }
-  const Box& bounds() const { return nodes_.empty() ? empty_ : nodes_[0].box; }
 
 private:
   struct Node {
@@ -40,7 +39,6 @@ private:
   std::vector<Box> boxes_;
   std::vector<int> order_;
   std::vector<Node> nodes_;
-  Box empty_;
 };
 
 }  // namespace flexfly::overset

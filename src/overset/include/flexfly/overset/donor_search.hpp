@@ -35,10 +35,8 @@ public:
   std::optional<Donor> find(const Vec3& p) const;
   // The same by testing every dual cell (for verification).
   std::optional<Donor> find_brute_force(const Vec3& p) const;
-  // Dual cells per direction and the corners of one.
-  std::array<int, 3> dual_dims() const { return {di_, dj_, dk_}; }
+  // The corners of dual cell (i, j, k).
   Hex dual_hex(int i, int j, int k) const;
-  const Box& bounds() const { return tree_.bounds(); }
 
 private:
   std::optional<Donor> try_cell(int dual, const Vec3& p) const;

@@ -15,7 +15,7 @@ namespace flexfly::overset {
 model::Planform hawkmoth_planform(const std::string& toml = "data/hawkmoth_wing.toml");
 
 // Wing frame -> global: pitch by `aoa` about x' (leading edge up), then revolve by `angle` about
-// global Z through the base (DESIGN.md 3). Returns the rotation.
+// global Z through the base (AoA is the geometric pitch at the base). Returns the rotation.
 Mat3 revolving_wing_rotation(double aoa, double angle);
 
 // A background around a set of blocks: uniform core = their bounding box grown by `margin`

@@ -19,7 +19,6 @@ public:
   explicit SolidTest(const Block& b);
   bool empty() const { return tri_.empty(); }
   bool supported() const { return supported_; }
-  const Box& bounds() const { return box_; }
   bool inside(const Vec3& p) const;
   std::size_t triangles() const { return tri_.size(); }
 

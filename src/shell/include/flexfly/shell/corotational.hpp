@@ -24,6 +24,10 @@ struct CrReference {
 // Frame of a triangle: e1 along x2 - x1, e3 along (x2 - x1) x (x3 - x1), e2 = e3 x e1.
 Mat3 element_frame(const std::array<Vec3, 3>& x);
 
+// Sets the reference frame and node coordinates of r for the triangle x; returns the nodes'
+// in-plane coordinates, on which the linear element is built.
+Tri2 set_reference_geometry(CrReference& r, const std::array<Vec3, 3>& x);
+
 // Inverse of the left Jacobian of SO(3): d(log R) = J_l^{-1}(theta) * (spatial spin of dR).
 Mat3 so3_left_jacobian_inverse(const Vec3& theta);
 
@@ -40,8 +44,8 @@ void cr_internal_force(const CrReference& ref, const std::array<Vec3, 3>& x,
                        double* energy = nullptr);
 
 // The same tangent with the geometric part by central differences of the analytic J (relative
-// step 1e-5, truncation ~1e-10): the earlier implementation, kept as the reference the analytic
-// one is tested against (tests/corotational_test.cpp) and for the benchmark's comparison.
+// step 1e-5, truncation ~1e-10): the reference the analytic one is tested against
+// (tests/corotational_test.cpp) and compared with in the benchmark.
 void cr_internal_force_fd(const CrReference& ref, const std::array<Vec3, 3>& x,
                           const std::array<Mat3, 3>& rot, Vec18& force, Mat18* tangent);
 

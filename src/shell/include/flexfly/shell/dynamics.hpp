@@ -49,21 +49,20 @@ public:
   // the initial acceleration comes from equilibrium.
   void initialize(double t0, const ShellLoads& loads, const FrameMotion& frame,
                   const VecX* velocity = nullptr);
-  // Advances to time() + dt with the loads and frame motion at the end of the step; returns
+  // Advances by dt with the loads and frame motion at the end of the step; returns
   // the Newton iterations. Throws SolverError naming the step when Newton does not converge.
   int step(double dt, const ShellLoads& loads_next, const FrameMotion& frame_next);
 
-  double time() const { return t_; }
-  long steps() const { return nsteps_; }
-  const VecX& velocity() const { return v_; }       // relative to the frame, 6n
-  const VecX& acceleration() const { return a_; }   // relative to the frame, 6n
-  double kinetic_energy() const;                    // v^T M v / 2, relative motion
-  const ShellModel& model() const { return model_; }
+  double kinetic_energy() const;  // v^T M v / 2, relative motion, at the current time
 
 private:
   // Residual g = f_i + h - F at the current configuration, with its tangent pieces.
   void forces(const ShellLoads& loads, const FrameMotion& frame, const VecX& velocity, VecX& g,
               SpMat* k, double kv);
+  // The Newton loop both schemes share (defined and used in dynamics.cpp only).
+  template <class Residual, class IterationMatrix>
+  int newton_loop(double dt, const ShellLoads& loads, const FrameMotion& frame, const char* scheme,
+             Residual&& residual, IterationMatrix&& iteration_matrix);
   int step_alpha(double dt, const ShellLoads& loads1, const FrameMotion& frame1);
   int step_wilson(double dt, const ShellLoads& loads1, const FrameMotion& frame1);
   bool converged_energy(int it, double energy0) const;

@@ -19,11 +19,9 @@ struct ShellLoads {
 void add_external_force(const ShellModel& model, const ShellLoads& loads, double scale, VecX& f,
                         SpMat* K);
 
-// Coupling helpers: a force per node in global components (N) or a pressure jump per element
-// (Pa, along the element normal), turned into loads in the structure frame whose rotation
-// relative to the global frame is `frame_rotation`.
+// Coupling helper: a force per node in global components (N) turned into loads in the
+// structure frame whose rotation relative to the global frame is `frame_rotation`.
 ShellLoads loads_from_global_forces(const ShellModel& model, const std::vector<Vec3>& forces,
                                     const Mat3& frame_rotation);
-ShellLoads loads_from_pressure_jump(const ShellModel& model, const std::vector<double>& jump);
 
 }  // namespace flexfly::shell

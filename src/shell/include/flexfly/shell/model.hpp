@@ -83,10 +83,6 @@ public:
   // With K: K += ku dh/du + kv dh/dv.
   void add_frame_inertia(const FrameMotion& frame, const VecX* velocity, VecX& h, SpMat* K,
                          double ku, double kv) const;
-  // y += M_t * field (translational mass times a field of node vectors).
-  void add_mass_times(const std::vector<Vec3>& field, VecX& y) const;
-  // K += scale * (M_t kron B) on the translational DOFs.
-  void add_mass_block(SpMat& K, const Mat3& b, double scale) const;
   // Adds the element block ke (18 x 18, global DOFs of element e) to K.
   void add_element_block(SpMat& K, int e, const Mat18& ke) const;
   // Unit diagonal and zero rows/columns at fixed DOFs; zero residual entries there.
@@ -94,12 +90,13 @@ public:
   void zero_fixed(VecX& v) const;
 
   std::vector<ElementStress> element_stresses() const;
-  const CrReference& reference(int e) const { return ref_[e]; }
-  // Scalar translational mass matrix (3 x 3) of element e.
-  const Mat3& element_mass(int e) const { return emass_[e]; }
   double total_mass() const;
 
 private:
+  // y += M_t * field (translational mass times a field of node vectors).
+  void add_mass_times(const std::vector<Vec3>& field, VecX& y) const;
+  // K += scale * (M_t kron B) on the translational DOFs.
+  void add_mass_block(SpMat& K, const Mat3& b, double scale) const;
   std::array<int, 18> element_dofs(int e) const;
   Vec18 deformation(int e) const;
 

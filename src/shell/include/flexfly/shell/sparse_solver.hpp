@@ -17,7 +17,6 @@ public:
   // Throws SolverError naming `what` if the matrix is singular.
   void factorize(const SpMat& a, const char* what = "shell system");
   VecX solve(const VecX& b) const;
-  bool used_cholesky() const;
 
 private:
   struct Impl;

@@ -1,11 +1,14 @@
 #pragma once
-// Internal to coupling/: the wings on the body at one instant and over one wingbeat, shared by
-// the free-flight loop (free_flight.cpp) and its linearisation (pitch_stability.cpp).
+// The wings on the body at one instant and over one wingbeat, shared by the free flight
+// (free_flight.hpp) and its linearisation (pitch_stability.hpp).
 #include <array>
 #include <memory>
 
 #include "flexfly/beam/wing_loads.hpp"
-#include "flexfly/coupling/free_flight.hpp"
+#include "flexfly/coupling/free_flight_params.hpp"
+#include "flexfly/model/kinematics.hpp"
+#include "flexfly/quasisteady/blade_element.hpp"
+#include "flexfly/quasisteady/wing_inertia.hpp"
 
 namespace flexfly::coupling::detail {
 
@@ -61,5 +64,10 @@ Mean wingbeat_mean(const FreeFlightParams& P, const BeatKinematics& k, const Fli
 BeatKinematics trim(const FreeFlightParams& P, BeatKinematics k, const FlightSetup& S);
 
 BeatKinematics baseline_kinematics(const FreeFlightParams& P, const FlightSetup& S);
+
+// Free-flight trim (FreeFlightParams::free_trim): offsets (positional, feathering, stroke plane,
+// frequency) to the tethered baseline, from open-loop free flights fitted by the linearised
+// model (pitch_stability.hpp).
+Eigen::Vector4d free_trim_offsets(const FreeFlightParams& P, const model::Planform& planform);
 
 }  // namespace flexfly::coupling::detail

@@ -1,7 +1,7 @@
 // Cost of one Newton iteration of the wing shell: assembly (internal force + consistent
 // tangent with its geometric part + follower pressure), sparse LU factorisation (UMFPACK) and
 // solve, for a wing mesh of about 500, 2,000 and 8,000 nodes. Run:
-//   build-shell/src/shell/shell_bench --benchmark_counters_tabular=true
+//   build-bench/bench/shell/shell_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <ctime>

@@ -1,12 +1,13 @@
 #pragma once
-// Small grids shared by the tests.
+// A curvilinear test block shared by the interpolation checks and the tests: [0, 1]^3 with a
+// smooth warp, n points a side, the interior points optionally perturbed at random (seeded).
+#include <cmath>
 #include <random>
 
 #include "flexfly/overset/block.hpp"
 
-namespace flexfly::overset::test {
+namespace flexfly::overset {
 
-// A curvilinear box block: [0,1]^3 with a smooth warp and random interior perturbation.
 inline Block warped_block(int n, double perturb, unsigned seed) {
   Block b;
   b.name = "warped";
@@ -27,4 +28,4 @@ inline Block warped_block(int n, double perturb, unsigned seed) {
   return b;
 }
 
-}  // namespace flexfly::overset::test
+}  // namespace flexfly::overset

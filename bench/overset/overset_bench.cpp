@@ -7,13 +7,13 @@
 #include <numbers>
 
 #include "flexfly/overset/assembly.hpp"
+#include "flexfly/core/units.hpp"
 #include "flexfly/overset/hawkmoth.hpp"
 
 using namespace flexfly;
 using namespace flexfly::overset;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180;
 const model::Planform& planform() {
   static const model::Planform p = hawkmoth_planform();
   return p;

@@ -1,0 +1,74 @@
+#include "flexfly/coupling/free_flight_output.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numbers>
+
+namespace flexfly::coupling {
+
+StepsCsv::StepsCsv(const std::string& path)
+    : csv_(path, {"t_s", "com_x_m", "com_y_m", "com_z_m", "thoracic_angle_deg", "abdominal_angle_deg",
+                  "aero_force_x_N", "aero_force_y_N", "aero_force_z_N"}) {}
+
+void StepsCsv::after_step(const FreeFlight& sim) {
+  const StepRecord& sr = sim.latest();
+  const Vec3& fa = sr.aero_force;
+  csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.thoracic_angle * 180 / std::numbers::pi,
+            sr.abdominal_angle * 180 / std::numbers::pi, fa.x(), fa.y(), fa.z()});
+}
+
+WingbeatsCsv::WingbeatsCsv(const std::string& path)
+    : csv_(path, {"wingbeat", "tethered", "t0_s", "t1_s", "frequency_Hz", "stroke_plane_deg",
+                  "positional_offset_deg", "feathering_offset_deg", "mean_aero_force_x_N", "mean_aero_force_y_N",
+                  "mean_aero_force_z_N", "mean_aero_moment_y_Nm", "mean_com_x_m", "mean_com_z_m",
+                  "mean_thoracic_angle_deg", "mean_abdominal_angle_deg"}) {}
+
+void WingbeatsCsv::after_step(const FreeFlight& sim) {
+  if (!sim.wingbeat_ended()) return;
+  const WingbeatRecord& rec = sim.result().beats.back();
+  constexpr double pi = std::numbers::pi;
+  csv_.row({double(rec.index), rec.tethered ? 1.0 : 0.0, rec.t0, rec.t1, rec.frequency, rec.stroke_plane * 180 / pi,
+            rec.positional_offset * 180 / pi, rec.feathering_offset * 180 / pi, rec.mean_aero_force.x(),
+            rec.mean_aero_force.y(), rec.mean_aero_force.z(), rec.mean_aero_moment.y(), rec.mean_com.x(),
+            rec.mean_com.z(), rec.mean_thoracic_angle * 180 / pi, rec.mean_abdominal_angle * 180 / pi});
+}
+
+FlightFrames::FlightFrames(std::string dir, const model::Planform& planform)
+    : dir_(std::move(dir)),
+      mesh_(model::mesh_planform(planform, model::WingMeshOptions{12, 2})),
+      pvd_(dir_ + "/free_flight.pvd") {
+  std::filesystem::create_directories(dir_);
+}
+
+// Ten frames per wingbeat: the body's nodes and elements, and both wings.
+void FlightFrames::after_step(const FreeFlight& sim) {
+  if (sim.step_in_wingbeat() % std::max(1, sim.params().steps_per_wingbeat / 10) != 0) return;
+  const beam::State& s = sim.state();
+  io::SurfaceMesh m;
+  for (const beam::NodeState& n : s.nodes) m.points.push_back(n.x);
+  for (const beam::Element& e : sim.body().model.elements) m.lines.push_back({e.i, e.j});
+  for (int side = 0; side < 2; ++side) {
+    const int base = static_cast<int>(m.points.size());
+    // The left wing is the mirror image: its frame W = diag(1,1,-1) keeps the planform in x'y'.
+    for (const Vec3& p : mesh_.points) m.points.push_back(sim.wing_poses()[side].to_global(p));
+    for (const auto& t : mesh_.triangles) m.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  }
+  const std::string name = fmt::format("frame_{:06d}.vtp", s.step);
+  io::write_vtp(dir_ + "/" + name, m);
+  pvd_.add(s.time, name);
+}
+
+void FlightFrames::end(const FreeFlight&) { pvd_.write(); }
+
+Observers<FreeFlight> free_flight_observers(const std::string& dir, const model::Planform& planform) {
+  std::filesystem::create_directories(dir);
+  Observers<FreeFlight> o;
+  o.push_back(std::make_unique<StepsCsv>(dir + "/free_flight_steps.csv"));
+  o.push_back(std::make_unique<WingbeatsCsv>(dir + "/free_flight_wingbeats.csv"));
+  o.push_back(std::make_unique<FlightFrames>(dir + "/vtk", planform));
+  return o;
+}
+
+}  // namespace flexfly::coupling
