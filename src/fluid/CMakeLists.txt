@@ -6,6 +6,7 @@ add_library(flexfly_fluid
   src/boundary.cpp
   src/residual.cpp
   src/lusgs.cpp
+  src/line_relaxation.cpp
   src/coarse_correction.cpp
   src/krylov.cpp
   src/solver.cpp
@@ -29,9 +30,9 @@ target_link_libraries(flexfly_fluid PUBLIC flexfly_core PRIVATE flexfly_io flexf
 # The face-flux rows and the LU-SGS neighbour rows are vectorised: sqrt setting errno, or a division that
 # might trap in a branch of a select, would keep them scalar. Neither flag changes a result;
 # no FMA contraction, so that the AVX-512, AVX2 and baseline versions give the same bits.
-set_source_files_properties(src/residual.cpp src/lusgs.cpp src/coarse_correction.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(src/residual.cpp src/lusgs.cpp src/line_relaxation.cpp src/coarse_correction.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
-flexfly_add_test(NAME fluid_tests SOURCES tests/kernels_test.cpp tests/solver_test.cpp
+flexfly_add_test(NAME fluid_tests SOURCES tests/kernels_test.cpp tests/solver_test.cpp tests/line_relaxation_test.cpp
   LIBS flexfly_fluid LABELS unit)
 flexfly_add_test(NAME fluid_verify_tests SOURCES tests/verify_test.cpp
   LIBS flexfly_fluid LABELS verify)

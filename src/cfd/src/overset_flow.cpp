@@ -117,10 +117,7 @@ void OversetFlow::assemble() {
   for (const Stencil& st : stencils_) {
     if (st.donor_block >= 0) continue;
     fluid::Block& fb = solver_.block(st.block);
-    fb.pf[st.cell] = fb.p[st.cell];
-    fb.uf[st.cell] = fb.u[st.cell];
-    fb.vf[st.cell] = fb.v[st.cell];
-    fb.wfort[st.cell] = fb.w[st.cell];
+    for (int a = 0; a < fluid::kVars; ++a) fb.q_fort[a][st.cell] = fb.q[a][st.cell];
   }
   assembled_once_ = true;
   ++timings_.assemblies;
@@ -136,20 +133,14 @@ void OversetFlow::update_fortified() {
     const Stencil& st = stencils_[std::size_t(s)];
     if (st.donor_block < 0) continue;
     const fluid::Block& d = blocks[std::size_t(st.donor_block)];
-    double p = 0, u = 0, v = 0, w = 0;
-    for (std::size_t a = 0; a < std::size_t(st.count); ++a) {
-      const std::size_t c = st.donors[a];
-      const double wt = st.weights[a];
-      p += wt * d.p[c];
-      u += wt * d.u[c];
-      v += wt * d.v[c];
-      w += wt * d.w[c];
+    double q[fluid::kVars] = {0, 0, 0, 0};
+    for (std::size_t m = 0; m < std::size_t(st.count); ++m) {
+      const std::size_t c = st.donors[m];
+      const double wt = st.weights[m];
+      for (int a = 0; a < fluid::kVars; ++a) q[a] += wt * d.q[a][c];
     }
     fluid::Block& r = blocks[std::size_t(st.block)];
-    r.pf[st.cell] = p;
-    r.uf[st.cell] = u;
-    r.vf[st.cell] = v;
-    r.wfort[st.cell] = w;
+    for (int a = 0; a < fluid::kVars; ++a) r.q_fort[a][st.cell] = q[a];
   }
   timings_.interpolation_seconds += seconds_since(t0);
 }
@@ -162,15 +153,11 @@ void OversetFlow::initialise(const std::function<fluid::State(const Vec3& x)>& q
   // Start from a state that already satisfies q = q_f on the receivers.
   for (const Stencil& st : stencils_) {
     fluid::Block& b = solver_.block(st.block);
-    b.p[st.cell] = b.pf[st.cell];
-    b.u[st.cell] = b.uf[st.cell];
-    b.v[st.cell] = b.vf[st.cell];
-    b.w[st.cell] = b.wfort[st.cell];
+    for (int a = 0; a < fluid::kVars; ++a) b.q[a][st.cell] = b.q_fort[a][st.cell];
   }
   for (auto& b : solver_.blocks()) {
-    b.p_n = b.p;
-    b.u_n = b.u, b.v_n = b.v, b.w_n = b.w;
-    b.p_nm1 = b.p, b.u_nm1 = b.u, b.v_nm1 = b.v, b.w_nm1 = b.w;
+    b.q_n = b.q;
+    b.q_nm1 = b.q;
   }
   solver_.update_ghosts();
 }
@@ -194,8 +181,7 @@ double OversetFlow::max_fringe_defect() const {
   for (const Stencil& st : stencils_) {
     const fluid::Block& b = solver_.block(st.block);
     if (b.iblank[st.cell] != -1) continue;
-    m = std::max({m, std::abs(b.p[st.cell] - b.pf[st.cell]), std::abs(b.u[st.cell] - b.uf[st.cell]),
-                  std::abs(b.v[st.cell] - b.vf[st.cell]), std::abs(b.w[st.cell] - b.wfort[st.cell])});
+    for (int a = 0; a < fluid::kVars; ++a) m = std::max(m, std::abs(b.q[a][st.cell] - b.q_fort[a][st.cell]));
   }
   return m;
 }

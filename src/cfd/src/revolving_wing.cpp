@@ -47,6 +47,7 @@ fluid::FluidSettings fluid_settings(const RevolvingCfdSettings& s, const Scales&
   fs.residual_abs = 1e-12;
   fs.krylov_dim = s.krylov_dim;
   fs.coarse_levels = s.coarse_levels;
+  fs.line_implicit = s.line_implicit;
   fs.extrapolate = s.extrapolate;
   if (!s.failure_dir.empty()) fs.failure_dir = s.failure_dir;
   return fs;

@@ -56,8 +56,7 @@ std::vector<CheckResult> verify_overset_freestream(const SuiteOptions& opt) {
           const int ib = B.iblank[c];
           (ib == 1 ? computed : ib == -1 ? fringe : holes) += 1;
           if (ib == 0) continue;
-          dev = std::max({dev, std::abs(B.u[c] - U.x()), std::abs(B.v[c] - U.y()), std::abs(B.w[c] - U.z()),
-                          std::abs(B.p[c])});
+          dev = std::max({dev, (fluid::velocity(B.q, c) - U).cwiseAbs().maxCoeff(), std::abs(B.q[fluid::kP][c])});
         }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

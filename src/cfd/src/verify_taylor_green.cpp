@@ -87,7 +87,7 @@ TgRun run(int n, Overlap overlap, double re, double t_end, const overset::Overse
           if (b.iblank[c] == 0) ++r.holes;
           if (b.iblank[c] != 1) continue;
           const fluid::State e = tg_exact(b.cell_centre(i, j, k), flow.solver().time(), re);
-          err += b.vol[c] * (std::pow(b.u[c] - e[1], 2) + std::pow(b.v[c] - e[2], 2));
+          err += b.vol[c] * (std::pow(b.q[fluid::kU][c] - e[1], 2) + std::pow(b.q[fluid::kV][c] - e[2], 2));
           vol += b.vol[c];
         }
   r.err = std::sqrt(err / vol);

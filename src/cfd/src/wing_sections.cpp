@@ -31,7 +31,7 @@ std::vector<std::string> write_wing_sections(const fluid::FluidSolver& solver, i
     const fluid::WallTraction t = fluid::wall_traction(solver, wing_block, fluid::jmin);  // a1 = k, a2 = i
     for (int k = 0; k < b.nk; ++k)
       for (int i = 0; i < b.ni; ++i) {
-        p.values.push_back(b.p[b.cell(i, 0, k)]);
+        p.values.push_back(b.q[fluid::kP][b.cell(i, 0, k)]);
         for (int m = 0; m < 3; ++m) tau.values.push_back(t.viscous[std::size_t(i * t.n1 + k)][m]);
       }
     g.cell_data = {p, tau};
@@ -62,7 +62,7 @@ std::vector<std::string> write_wing_sections(const fluid::FluidSolver& solver, i
     io::DataArray p{"pressure", 1, {}}, w{"vorticity", 3, {}}, ws{"spanwise_vorticity", 1, {}};
     for (int j = 0; j < b.nj; ++j)
       for (int i = 0; i < b.ni; ++i) {
-        p.values.push_back(b.p[b.cell(i, j, best)]);
+        p.values.push_back(b.q[fluid::kP][b.cell(i, j, best)]);
         const Mat3 G = fluid::cell_velocity_gradient(b, i, j, best);
         const Vec3 om(G(2, 1) - G(1, 2), G(0, 2) - G(2, 0), G(1, 0) - G(0, 1));
         w.values.insert(w.values.end(), {om.x(), om.y(), om.z()});

@@ -112,7 +112,7 @@ TEST(OversetFlow, ImplicitCouplingConvergesTheBlocksWithinANewtonStep) {
       for (int k = 0; k < b.nk; ++k)
         for (int j = 0; j < b.nj; ++j)
           for (int i = 0; i < b.ni; ++i)
-            if (b.iblank[b.cell(i, j, k)] == 1) u.push_back(b.u[b.cell(i, j, k)]);
+            if (b.iblank[b.cell(i, j, k)] == 1) u.push_back(b.q[fluid::kU][b.cell(i, j, k)]);
     return u;
   };
   const auto converged = velocity_after_step(true, 6);

@@ -34,6 +34,7 @@ cfd::RevolvingCfdSettings cfd_settings(const io::Case& c, const std::string& dir
   s.residual_drop = c.real("cfd.residual_drop");
   s.krylov_dim = int(c.integer("cfd.krylov_dim"));
   s.coarse_levels = int(c.integer("cfd.coarse_levels"));
+  s.line_implicit = c.boolean("cfd.line_implicit");
   s.interpolation = c.string("cfd.interpolation") == "triquadratic" ? overset::Interpolation::triquadratic
                                                                      : overset::Interpolation::trilinear;
   s.overlap_layers = int(c.integer("cfd.overlap_layers"));
@@ -97,6 +98,7 @@ nlohmann::json summary_json(const io::Case& c, double aoa_deg, const cfd::Revolv
   j["coupling"] = c.string("cfd.coupling");
   j["extrapolate"] = c.boolean("cfd.extrapolate");
   j["coarse_levels"] = c.integer("cfd.coarse_levels");
+  j["line_implicit"] = c.boolean("cfd.line_implicit");
   j["dt"] = s.dt;
   j["dt_after"] = s.dt_after;
   j["dt_after_angle_deg"] = s.dt_after_angle / kDeg;

@@ -65,6 +65,10 @@ void add_cfd_solver_keys(io::Schema& s) {
             "of the GMRES preconditioner (a V-cycle before the LU-SGS sweep, docs/fluid.md); 0: the "
             "LU-SGS sweep alone.")
       .range(0, 20);
+  s.boolean("cfd.line_implicit", false,
+            "With krylov_dim > 0: the preconditioner's sweep solves the wing grid's lines normal to "
+            "the wall (block-tridiagonal, docs/fluid.md \"Line-implicit relaxation\"), the point "
+            "LU-SGS sweep in the background; false: the point sweep everywhere.");
   s.boolean("cfd.extrapolate", false,
             "Start every step's sub-iterations from the linear extrapolation 2 q(n) - q(n-1) of the "
             "two earlier steps instead of q(n). Only with well-converged steps: at 30 sub-iterations "

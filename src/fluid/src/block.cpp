@@ -16,28 +16,21 @@ Block::Block(std::string block_name, int ci, int cj, int ck)
   x.assign(nn, Vec3::Zero());
   x_n = x;
   x_nm1 = x;
-  for (auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &p, &u, &v, &w, &p_n, &u_n, &v_n, &w_n,
-                  &p_nm1, &u_nm1, &v_nm1, &w_nm1, &rp, &ru, &rv, &rw, &dp, &du, &dv, &dw, &diag,
-                  &sigma, &pf, &uf, &vf, &wfort})
-    a->assign(nc, 0.0);
-  for (int d = 0; d < 3; ++d) {
-    sx[d].assign(nc, 0.0);
-    sy[d].assign(nc, 0.0);
-    sz[d].assign(nc, 0.0);
-    wf[d].assign(nc, 0.0);
-    rad[d].assign(nc, 0.0);
-  }
+  for (auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &diag, &sigma}) a->assign(nc, 0.0);
+  for (auto* f : {&q, &q_n, &q_nm1, &res, &dq, &q_fort})
+    for (auto& a : *f) a.assign(nc, 0.0);
+  for (int d = 0; d < 3; ++d)
+    for (auto* a : {&sx, &sy, &sz, &wf, &rad}) (*a)[d].assign(nc, 0.0);
   iblank.assign(nc, 1);
 }
 
 std::size_t Block::memory_bytes() const {
   std::size_t n = (x.size() + x_n.size() + x_nm1.size() + x_ref.size()) * sizeof(Vec3) + iblank.size();
-  for (const auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &p, &u, &v, &w, &p_n, &u_n, &v_n, &w_n, &p_nm1, &u_nm1,
-                        &v_nm1, &w_nm1, &rp, &ru, &rv, &rw, &dp, &du, &dv, &dw, &diag, &sp, &su, &sv, &sw,
-                        &sigma, &pf, &uf, &vf, &wfort})
-    n += a->size() * sizeof(double);
-  for (int d = 0; d < 3; ++d)
-    n += (sx[d].size() + sy[d].size() + sz[d].size() + wf[d].size() + rad[d].size()) * sizeof(double);
+  for (const auto* a : {&vol, &vol_n, &vol_nm1, &xc, &yc, &zc, &diag, &sigma}) n += a->size() * sizeof(double);
+  for (const auto* f : {&q, &q_n, &q_nm1, &res, &dq, &src, &q_fort})
+    for (const auto& a : *f) n += a.size() * sizeof(double);
+  for (const auto* f : {&sx, &sy, &sz, &wf, &rad})
+    for (const auto& a : *f) n += a.size() * sizeof(double);
   return n;
 }
 

@@ -18,16 +18,10 @@ Vec3 wall_velocity(const Block& b, const BoundaryCondition& bc, int d, int i, in
 namespace {
 
 void set(Block& b, std::size_t c, const State& q) {
-  b.p[c] = q[0];
-  b.u[c] = q[1];
-  b.v[c] = q[2];
-  b.w[c] = q[3];
+  for (int a = 0; a < kVars; ++a) b.q[a][c] = q[a];
 }
 void copy(Block& dst, std::size_t cd, const Block& src, std::size_t cs) {
-  dst.p[cd] = src.p[cs];
-  dst.u[cd] = src.u[cs];
-  dst.v[cd] = src.v[cs];
-  dst.w[cd] = src.w[cs];
+  for (int a = 0; a < kVars; ++a) dst.q[a][cd] = src.q[a][cs];
 }
 
 // One ghost cell of a pass: block face 2 d + side, ghost layer m (1 = next to the face), at
@@ -54,16 +48,14 @@ void fill_characteristic(Block& b, const GhostSite& g, const GhostContext& ctx) 
   const int d = g.d, nd = g.nd, side = g.side, m = g.m;
   const std::size_t cg = g.cg, cm = g.cm;
   const std::size_t cf = g.at(b, g.fi), c0 = g.at(b, side == 0 ? 0 : nd - 1);
-  const double un = (side == 0 ? -1.0 : 1.0) * (b.sx[d][cf] * b.u_n[c0] + b.sy[d][cf] * b.v_n[c0] +
-                                                b.sz[d][cf] * b.w_n[c0] - b.wf[d][cf]);
+  const double un = (side == 0 ? -1.0 : 1.0) * (b.sx[d][cf] * b.q_n[kU][c0] + b.sy[d][cf] * b.q_n[kV][c0] +
+                                                b.sz[d][cf] * b.q_n[kW][c0] - b.wf[d][cf]);
   const State& qf = ctx.freestream;
   if (!(un > 0)) {
     // Inflow: three incoming characteristics (U twice, a - c): the free-stream
     // velocity on the face; one outgoing (a + c): pressure extrapolated.
-    b.p[cg] = b.p[cm];
-    b.u[cg] = 2 * qf[1] - b.u[cm];
-    b.v[cg] = 2 * qf[2] - b.v[cm];
-    b.w[cg] = 2 * qf[3] - b.w[cm];
+    b.q[kP][cg] = b.q[kP][cm];
+    for (int a = kU; a <= kW; ++a) b.q[a][cg] = 2 * qf[a] - b.q[a][cm];
     return;
   }
   // Outflow: one incoming characteristic (a - c < 0) needs one condition. Unsteady:
@@ -76,8 +68,8 @@ void fill_characteristic(Block& b, const GhostSite& g, const GhostContext& ctx) 
   const std::size_t g1 = g.at(b, side == 0 ? -1 : nd);
   const double kk = 2 * un / b.vol[c0];
   double pf = qf[0];
-  if (ctx.order > 0) pf = (kk * b.p[c0] + 0.5 * (b.p_n[g1] + b.p_n[c0]) / ctx.dt) / (1 / ctx.dt + kk);
-  b.p[cg] = 2 * pf - b.p[cm];
+  if (ctx.order > 0) pf = (kk * b.q[kP][c0] + 0.5 * (b.q_n[kP][g1] + b.q_n[kP][c0]) / ctx.dt) / (1 / ctx.dt + kk);
+  b.q[kP][cg] = 2 * pf - b.q[kP][cm];
   auto face = [&](const std::vector<double>& a, const std::vector<double>& an,
                   const std::vector<double>& anm1) {
     const double fn = 0.5 * (an[g1] + an[c0]);
@@ -86,13 +78,9 @@ void fill_characteristic(Block& b, const GhostSite& g, const GhostContext& ctx) 
     return (kk * a[c0] - (ctx.bdf.a1 * fn + ctx.bdf.a2 * fnm1) / ctx.dt) / (ctx.bdf.a0 / ctx.dt + kk);
   };
   if (ctx.order > 0) {
-    b.u[cg] = 2 * face(b.u, b.u_n, b.u_nm1) - b.u[cm];
-    b.v[cg] = 2 * face(b.v, b.v_n, b.v_nm1) - b.v[cm];
-    b.w[cg] = 2 * face(b.w, b.w_n, b.w_nm1) - b.w[cm];
+    for (int a = kU; a <= kW; ++a) b.q[a][cg] = 2 * face(b.q[a], b.q_n[a], b.q_nm1[a]) - b.q[a][cm];
   } else {
-    b.u[cg] = b.u[c0] + m * (b.u[c0] - b.u[c1]);
-    b.v[cg] = b.v[c0] + m * (b.v[c0] - b.v[c1]);
-    b.w[cg] = b.w[c0] + m * (b.w[c0] - b.w[c1]);
+    for (int a = kU; a <= kW; ++a) b.q[a][cg] = b.q[a][c0] + m * (b.q[a][c0] - b.q[a][c1]);
   }
 }
 
@@ -103,10 +91,8 @@ void fill_wall(Block& b, const BoundaryCondition& bc, const GhostSite& g, const 
   q[g.e1] = g.a1;
   q[g.e2] = g.a2;
   const Vec3 uw = wall_velocity(b, bc, g.d, q[0], q[1], q[2], ctx);
-  b.p[g.cg] = b.p[g.cm];
-  b.u[g.cg] = 2 * uw.x() - b.u[g.cm];
-  b.v[g.cg] = 2 * uw.y() - b.v[g.cm];
-  b.w[g.cg] = 2 * uw.z() - b.w[g.cm];
+  b.q[kP][g.cg] = b.q[kP][g.cm];
+  set_velocity(b.q, g.cg, 2 * uw - velocity(b.q, g.cm));
 }
 
 // Slip plane: the mirror velocity reflected about the face normal.
@@ -114,12 +100,10 @@ void fill_symmetry(Block& b, const GhostSite& g) {
   const std::size_t cf = g.at(b, g.fi), cm = g.cm, cg = g.cg;
   Vec3 nrm(b.sx[g.d][cf], b.sy[g.d][cf], b.sz[g.d][cf]);
   nrm.normalize();
-  const Vec3 um(b.u[cm], b.v[cm], b.w[cm]);
+  const Vec3 um = velocity(b.q, cm);
   const Vec3 ug = um - 2 * um.dot(nrm) * nrm;
-  b.p[cg] = b.p[cm];
-  b.u[cg] = ug.x();
-  b.v[cg] = ug.y();
-  b.w[cg] = ug.z();
+  b.q[kP][cg] = b.q[kP][cm];
+  set_velocity(b.q, cg, ug);
 }
 
 void fill_ghost(std::vector<Block>& blocks, Block& b, const BoundaryCondition& bc, const GhostSite& g,

@@ -36,7 +36,7 @@ void get(std::ifstream& f, T& v, const std::string& path) {
   if (!f) throw InputError(fmt::format("{}: truncated fluid checkpoint", path));
 }
 template <class V>
-void get_vec(std::ifstream& f, V& v, const std::string& path, const char* what) {
+void get_vec(std::ifstream& f, V& v, const std::string& path, const std::string& what) {
   std::uint64_t n = 0;
   get(f, n, path);
   if (n != v.size())
@@ -64,19 +64,13 @@ void write_checkpoint_file(const std::string& path, const std::vector<Block>& bl
     put(f, std::int32_t(b.ni));
     put(f, std::int32_t(b.nj));
     put(f, std::int32_t(b.nk));
-    if (last_good) {
-      put_vec(f, b.x_n);
-      put_vec(f, b.x_nm1);
-      put_vec(f, b.vol_n);
-      put_vec(f, b.vol_nm1);
-      for (const auto* a : {&b.p_n, &b.u_n, &b.v_n, &b.w_n, &b.p_nm1, &b.u_nm1, &b.v_nm1, &b.w_nm1}) put_vec(f, *a);
-    } else {
-      put_vec(f, b.x);
-      put_vec(f, b.x_n);
-      put_vec(f, b.vol);
-      put_vec(f, b.vol_n);
-      for (const auto* a : {&b.p, &b.u, &b.v, &b.w, &b.p_n, &b.u_n, &b.v_n, &b.w_n}) put_vec(f, *a);
-    }
+    // The last good state is the one of the last completed step, its previous level the one before.
+    put_vec(f, last_good ? b.x_n : b.x);
+    put_vec(f, last_good ? b.x_nm1 : b.x_n);
+    put_vec(f, last_good ? b.vol_n : b.vol);
+    put_vec(f, last_good ? b.vol_nm1 : b.vol_n);
+    for (const auto& a : last_good ? b.q_n : b.q) put_vec(f, a);
+    for (const auto& a : last_good ? b.q_nm1 : b.q_n) put_vec(f, a);
   }
   f.close();
   if (!f) throw InputError(fmt::format("{}: write failed", part));
@@ -112,23 +106,14 @@ void read_checkpoint_file(const std::string& path, std::vector<Block>& blocks, d
     get_vec(f, b.x_n, path, "x_n");
     get_vec(f, b.vol, path, "vol");
     get_vec(f, b.vol_n, path, "vol_n");
-    get_vec(f, b.p, path, "p");
-    get_vec(f, b.u, path, "u");
-    get_vec(f, b.v, path, "v");
-    get_vec(f, b.w, path, "w");
-    if (magic == kMagicV1)
-      b.p_n = b.p;
-    else
-      get_vec(f, b.p_n, path, "p_n");
-    get_vec(f, b.u_n, path, "u_n");
-    get_vec(f, b.v_n, path, "v_n");
-    get_vec(f, b.w_n, path, "w_n");
+    for (int a = 0; a < kVars; ++a) get_vec(f, b.q[a], path, kVarNames[a]);
+    for (int a = 0; a < kVars; ++a) {
+      if (a == kP && magic == kMagicV1) b.q_n[kP] = b.q[kP];
+      else get_vec(f, b.q_n[a], path, fmt::format("{}_n", kVarNames[a]));
+    }
     b.x_nm1 = b.x_n;
     b.vol_nm1 = b.vol_n;
-    b.p_nm1 = b.p_n;
-    b.u_nm1 = b.u_n;
-    b.v_nm1 = b.v_n;
-    b.w_nm1 = b.w_n;
+    b.q_nm1 = b.q_n;
   }
 }
 

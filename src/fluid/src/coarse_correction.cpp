@@ -6,71 +6,12 @@
 #include <omp.h>
 
 #include "flexfly/core/error.hpp"
+#include "block4.hpp"
 #include "kernels.hpp"
+#include "stencil.hpp"
 
 namespace flexfly::fluid {
 namespace {
-
-using M4 = std::array<double, 16>;  // row-major 4x4
-
-// The coupling of a cell to its neighbour nb across a face with outward area vector S and grid
-// flux wf: 0.5 A(q_nb, S) - r I, the off-diagonal block of the LU-SGS operator (lusgs.cpp).
-// A(q, S) = dF/dq of the flux (beta Theta, u U + Sx p, ...), Theta = S.u, U = Theta - wf.
-M4 neighbour_block(const kernel::Q& q, double sx, double sy, double sz, double wf, double r, double beta) {
-  const double U = sx * q.u + sy * q.v + sz * q.w - wf;
-  const M4 a{0,  beta * sx,       beta * sy,       beta * sz,         //
-             sx, U + q.u * sx,    q.u * sy,        q.u * sz,          //
-             sy, q.v * sx,        U + q.v * sy,    q.v * sz,          //
-             sz, q.w * sx,        q.w * sy,        U + q.w * sz};
-  M4 m;
-  for (int n = 0; n < 16; ++n) m[std::size_t(n)] = 0.5 * a[std::size_t(n)];
-  for (int n = 0; n < 4; ++n) m[std::size_t(5 * n)] -= r;
-  return m;
-}
-
-void add_to(double* dst, const M4& m) {
-  for (std::size_t n = 0; n < 16; ++n) dst[n] += m[n];
-}
-void add_to(double* dst, const double* m) {
-  for (std::size_t n = 0; n < 16; ++n) dst[n] += m[n];
-}
-
-// y -= M x (4x4 block times 4-vector).
-inline void sub_mul(const double* m, const double* x, double* y) {
-  for (int r = 0; r < 4; ++r)
-    y[r] -= m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3] * x[3];
-}
-inline void mul(const double* m, const double* x, double* y) {
-  for (int r = 0; r < 4; ++r) y[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3] * x[3];
-}
-
-// Inverse by Gauss-Jordan elimination with partial pivoting.
-bool invert(const double* a, double* inv) {
-  double m[4][8];
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) {
-      m[r][c] = a[4 * r + c];
-      m[r][c + 4] = r == c ? 1.0 : 0.0;
-    }
-  for (int c = 0; c < 4; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < 4; ++r)
-      if (std::abs(m[r][c]) > std::abs(m[piv][c])) piv = r;
-    if (!(std::abs(m[piv][c]) > 0)) return false;
-    if (piv != c)
-      for (int k = 0; k < 8; ++k) std::swap(m[c][k], m[piv][k]);
-    const double ip = 1.0 / m[c][c];
-    for (int k = 0; k < 8; ++k) m[c][k] *= ip;
-    for (int r = 0; r < 4; ++r) {
-      if (r == c || m[r][c] == 0) continue;
-      const double f = m[r][c];
-      for (int k = 0; k < 8; ++k) m[r][k] -= f * m[c][k];
-    }
-  }
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) inv[4 * r + c] = m[r][c + 4];
-  return true;
-}
 
 // Sizes level l for the agglomerates of an ni x nj x nk box and zeroes its blocks; the arrays
 // keep their memory from step to step (fresh pages cost more than the build).
@@ -96,12 +37,6 @@ void invert_diagonal(CoarseLevel& l, int level) {
     throw SolverError(fmt::format("fluid: coarse level {}: {} singular diagonal blocks", level, bad));
 }
 
-// Scalar diagonal of LU-SGS at cell c (as in lusgs_solve).
-inline double lusgs_diagonal(const Block& b, std::size_t c, double tau_fac) {
-  double r = 0;
-  for (int d = 0; d < 3; ++d) r += b.rad[d][c] + b.rad[d][c + std::size_t(b.stride(d))];
-  return r * tau_fac + b.sigma[c] * b.vol[c];
-}
 
 // Fine-level coupling of cell c (index idx along d) to its neighbour in direction d, side s;
 // false where the neighbour is outside the block (LU-SGS leaves those out).
@@ -111,7 +46,7 @@ bool fine_neighbour(const Block& b, std::size_t c, int idx, int d, int s, double
   const std::size_t nb = s == 0 ? c - std::size_t(st) : c + std::size_t(st);
   const std::size_t f = s == 0 ? c : nb;  // face between c and nb
   const double sg = s == 0 ? -1.0 : 1.0;  // outward from c
-  m = neighbour_block({b.p[nb], b.u[nb], b.v[nb], b.w[nb]}, sg * b.sx[d][f], sg * b.sy[d][f], sg * b.sz[d][f],
+  m = neighbour_block(load(b.q, nb), sg * b.sx[d][f], sg * b.sy[d][f], sg * b.sz[d][f],
                       sg * b.wf[d][f], b.rad[d][f], beta);
   return true;
 }
@@ -281,26 +216,24 @@ void v_cycle(std::vector<CoarseLevel>& levels, std::size_t n) {
 
 // Row buffers of the operator rows below (one set per thread).
 struct RowSums {
-  std::vector<double> p, u, v, w;
-  explicit RowSums(std::size_t n) : p(n), u(n), v(n), w(n) {}
+  Fields s;
+  explicit RowSums(std::size_t n) {
+    for (auto& a : s) a.resize(n);
+  }
 };
 
 // a = diag(D, D + tV, ...) z along a row of n cells from c0.
 FLEXFLY_VECTOR_CLONES
 void diagonal_row(const Block& b, const CoarseHierarchy& h, std::size_t c0, int n, double tau_fac, double time_fac,
                   RowSums& a) {
-  const double *VOL = b.vol.data(), *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
-  double* __restrict ap = a.p.data();
-  double* __restrict au = a.u.data();
-  double* __restrict av = a.v.data();
-  double* __restrict aw = a.w.data();
+  const double* VOL = b.vol.data();
+  const double* Z[kVars];
+  double* __restrict A[kVars];
+  for (int q = 0; q < kVars; ++q) Z[q] = h.z[q].data(), A[q] = a.s[q].data();
   for (int i = 0; i < n; ++i) {
     const std::size_t c = c0 + std::size_t(i);
     const double dd = lusgs_diagonal(b, c, tau_fac), dm = dd + time_fac * VOL[c];
-    ap[i] = dd * ZP[c];
-    au[i] = dm * ZU[c];
-    av[i] = dm * ZV[c];
-    aw[i] = dm * ZW[c];
+    for (int q = 0; q < kVars; ++q) A[q][i] = (q == kP ? dd : dm) * Z[q][c];
   }
 }
 
@@ -310,23 +243,19 @@ void diagonal_row(const Block& b, const CoarseHierarchy& h, std::size_t c0, int 
 FLEXFLY_VECTOR_CLONES
 void neighbour_sum_row(const Block& b, const CoarseHierarchy& h, int d, std::size_t c0, int n, std::ptrdiff_t off,
                        std::ptrdiff_t fo, double sg, double beta, RowSums& a) {
-  const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data();
-  const double *ZP = h.zp.data(), *ZU = h.zu.data(), *ZV = h.zv.data(), *ZW = h.zw.data();
+  const double *P = b.q[kP].data(), *U = b.q[kU].data(), *V = b.q[kV].data(), *W = b.q[kW].data();
+  const double *ZP = h.z[kP].data(), *ZU = h.z[kU].data(), *ZV = h.z[kV].data(), *ZW = h.z[kW].data();
   const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();
   const double* RAD = b.rad[d].data();
-  double* __restrict ap = a.p.data();
-  double* __restrict au = a.u.data();
-  double* __restrict av = a.v.data();
-  double* __restrict aw = a.w.data();
+  double* __restrict A[kVars];
+  for (int q = 0; q < kVars; ++q) A[q] = a.s[q].data();
   for (int i = 0; i < n; ++i) {
     const auto c = std::ptrdiff_t(c0) + i, nb = c + off, f = c + fo;
     const kernel::Q z{ZP[nb], ZU[nb], ZV[nb], ZW[nb]};
     const kernel::Q J = kernel::jacobian_apply({P[nb], U[nb], V[nb], W[nb]}, z, SX[f], SY[f], SZ[f], WF[f], beta);
     const double r = RAD[f];
-    ap[i] += sg * J.p - r * z.p;
-    au[i] += sg * J.u - r * z.u;
-    av[i] += sg * J.v - r * z.v;
-    aw[i] += sg * J.w - r * z.w;
+    const auto jv = kernel::as_array(J), zv = kernel::as_array(z);
+    for (int q = 0; q < kVars; ++q) A[q][i] += sg * jv[q] - r * zv[q];
   }
 }
 
@@ -348,10 +277,7 @@ void add_operator(Block& b, const CoarseHierarchy& h, double beta, double tau_fa
         }
         for (int i = 0; i < ni; ++i) {
           const std::size_t c = c0 + std::size_t(i);
-          b.rp[c] += a.p[std::size_t(i)];
-          b.ru[c] += a.u[std::size_t(i)];
-          b.rv[c] += a.v[std::size_t(i)];
-          b.rw[c] += a.w[std::size_t(i)];
+          for (int q = 0; q < kVars; ++q) b.res[q][c] += a.s[q][std::size_t(i)];
         }
       }
   }
@@ -382,13 +308,14 @@ void build_coarse_hierarchy(const Block& b, const FluidSettings& s, const TimeCo
   }
   const std::size_t ne = b.cells_ext();
   // Zero on the ghost cells: the operator rows below read them without a boundary test.
-  for (auto* z : {&h.zp, &h.zu, &h.zv, &h.zw})
-    if (z->size() != ne) z->assign(ne, 0.0);  // only interior cells are written after this
+  for (auto& z : h.z)
+    if (z.size() != ne) z.assign(ne, 0.0);  // only interior cells are written after this
 }
 
-void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h) {
+void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h,
+                      const LineFactors* lines) {
   if (h.levels.empty()) {
-    lusgs_solve(b, s, tc);
+    relaxation_solve(b, s, tc, lines);
     return;
   }
   const int ni = b.ni, nj = b.nj, nk = b.nk;
@@ -398,10 +325,7 @@ void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, C
   auto cell = [&b](int i, int j, int k) { return b.cell(i, j, k); };
   for_children(l0, ni, nj, nk, cell, [&](std::size_t C, std::size_t c) {
     double* r = &l0.r[4 * C];
-    r[0] -= b.rp[c];
-    r[1] -= b.ru[c];
-    r[2] -= b.rv[c];
-    r[3] -= b.rw[c];
+    for (int q = 0; q < kVars; ++q) r[q] -= b.res[q][c];
   });
   v_cycle(h.levels, 0);
   // Prolongation z = P e, and the residual left to LU-SGS: -(b - A1 z) = R + A1 z.
@@ -414,22 +338,16 @@ void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, C
       for (int i = 0; i < ni; ++i) {
         const std::size_t c = b.cell(i, j, k);
         const double* e = &l0.e[4 * l0.index(i / 2, j / 2, k / 2)];
-        h.zp[c] = e[0];
-        h.zu[c] = e[1];
-        h.zv[c] = e[2];
-        h.zw[c] = e[3];
+        for (int q = 0; q < kVars; ++q) h.z[q][c] = e[q];
       }
   add_operator(b, h, s.beta, tau_fac, time_fac);
-  lusgs_solve(b, s, tc);
+  relaxation_solve(b, s, tc, lines);
 #pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < nk; ++k)
     for (int j = 0; j < nj; ++j)
       for (int i = 0; i < ni; ++i) {
         const std::size_t c = b.cell(i, j, k);
-        b.dp[c] += h.zp[c];
-        b.du[c] += h.zu[c];
-        b.dv[c] += h.zv[c];
-        b.dw[c] += h.zw[c];
+        for (int q = 0; q < kVars; ++q) b.dq[q][c] += h.z[q][c];
       }
 }
 

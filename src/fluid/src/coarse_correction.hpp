@@ -12,6 +12,7 @@
 #include <array>
 #include <vector>
 
+#include "line_relaxation.hpp"
 #include "residual.hpp"
 
 namespace flexfly::fluid {
@@ -33,7 +34,7 @@ struct CoarseLevel {
 
 struct CoarseHierarchy {
   std::vector<CoarseLevel> levels;  // levels[0] agglomerates the block's own cells
-  std::vector<double> zp, zu, zv, zw;  // the prolonged correction on the block's cells
+  Fields z;  // the prolonged correction on the block's cells
 };
 
 // Builds up to `nlevels` levels (fewer when a level reaches a few cells) from the operator of
@@ -42,7 +43,9 @@ void build_coarse_hierarchy(const Block& b, const FluidSettings& s, const TimeCo
                             CoarseHierarchy& h);
 
 // dq = M2^-1 (-R) with the hierarchy built at the same state and radii: the same contract as
-// lusgs_solve (reads rp..rw, writes dp..dw); rp..rw are overwritten.
-void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h);
+// lusgs_solve (reads res, writes dq); res is overwritten. The smoothing sweep is the line sweep
+// where `lines` holds the block's line factors (line_relaxation.hpp), else LU-SGS.
+void multilevel_solve(Block& b, const FluidSettings& s, const TimeContext& tc, CoarseHierarchy& h,
+                      const LineFactors* lines);
 
 }  // namespace flexfly::fluid

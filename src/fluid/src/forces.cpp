@@ -30,10 +30,8 @@ void for_each_wall_face(const Block& b, int f, double inv_re, Fn&& fn) {
       const std::ptrdiff_t ci = side == 0 ? R : L;
       const auto cu = std::size_t(c);
       const Vec3 S = sign * Vec3(b.sx[d][cu], b.sy[d][cu], b.sz[d][cu]);
-      const Vec3 uw(0.5 * (b.u[std::size_t(L)] + b.u[std::size_t(R)]),
-                    0.5 * (b.v[std::size_t(L)] + b.v[std::size_t(R)]),
-                    0.5 * (b.w[std::size_t(L)] + b.w[std::size_t(R)]));
-      const Vec3 fp = b.p[std::size_t(ci)] * S;
+      const Vec3 uw = 0.5 * (velocity(b.q, std::size_t(L)) + velocity(b.q, std::size_t(R)));
+      const Vec3 fp = b.q[kP][std::size_t(ci)] * S;
       const auto G = face_gradient(b, d, L, R);
       double fu, fv, fw;
       kernel::viscous_flux(G, S.x(), S.y(), S.z(), inv_re, fu, fv, fw);

@@ -2,6 +2,7 @@
 // Point kernels of the discretisation: MUSCL reconstruction, Roe flux-difference splitting of
 // the artificial-compressibility system, its Jacobian, and the viscous face flux. Inline,
 // branch-light, on plain doubles: they sit in the innermost loops.
+#include <array>
 #include <cmath>
 
 // A row loop marked with this is compiled three times, for AVX-512, AVX2 and the x86-64
@@ -20,6 +21,8 @@ namespace flexfly::fluid::kernel {
 struct Q {
   double p, u, v, w;
 };
+// The components of q in the order (p, u, v, w), for loops over the variables.
+inline std::array<double, 4> as_array(const Q& q) { return {q.p, q.u, q.v, q.w}; }
 
 // MUSCL (van Leer 1979) with kappa: left state of the face between q0 and q1 from
 // (qm, q0, q1), right state from (q0, q1, q2). Optional van Albada limiting of the slopes.

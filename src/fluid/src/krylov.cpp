@@ -181,14 +181,10 @@ double NewtonOperator::gather() {
     // so keeping it turned Newton into a slow linear iteration (factor ~0.6 per step measured
     // on Taylor-Green 128^2).
     ptd[e] = tc.order == 0 ? r * inv_cfl * wg : 0.0;
-    q0[4 * e] = b.p[c];
-    q0[4 * e + 1] = b.u[c];
-    q0[4 * e + 2] = b.v[c];
-    q0[4 * e + 3] = b.w[c];
-    f0[4 * e] = wg * b.rp[c];
-    f0[4 * e + 1] = wg * b.ru[c];
-    f0[4 * e + 2] = wg * b.rv[c];
-    f0[4 * e + 3] = wg * b.rw[c];
+    for (int a = 0; a < kVars; ++a) {
+      q0[4 * e + a] = b.q[a][c];
+      f0[4 * e + a] = wg * b.res[a][c];
+    }
   });
   return std::sqrt(dot(f0, f0, ws_.partial));
 }
@@ -199,16 +195,16 @@ void NewtonOperator::freeze_preconditioner() {
   ws_.coarse.resize(s_.coarse_levels > 0 ? blocks_.size() : 0);
   for (std::size_t n = 0; n < ws_.coarse.size(); ++n)
     build_coarse_hierarchy(blocks_[n], s_, tc_, s_.coarse_levels, ws_.coarse[n]);
+  ws_.lines.resize(s_.line_implicit ? blocks_.size() : 0);
+  for (std::size_t n = 0; n < ws_.lines.size(); ++n)
+    build_line_factors(blocks_[n], s_, tc_, wall_normal_direction(blocks_[n]), ws_.lines[n]);
   qnorm_ = std::sqrt(dot(ws_.q0, ws_.q0, ws_.partial));
 }
 
 void NewtonOperator::set_state(const Vec* zz, double eps) {
   const Vec& q0 = ws_.q0;
   for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
-    b.p[c] = q0[4 * e] + (zz ? eps * (*zz)[4 * e] : 0.0);
-    b.u[c] = q0[4 * e + 1] + (zz ? eps * (*zz)[4 * e + 1] : 0.0);
-    b.v[c] = q0[4 * e + 2] + (zz ? eps * (*zz)[4 * e + 2] : 0.0);
-    b.w[c] = q0[4 * e + 3] + (zz ? eps * (*zz)[4 * e + 3] : 0.0);
+    for (int a = 0; a < kVars; ++a) b.q[a][c] = q0[4 * e + a] + (zz ? eps * (*zz)[4 * e + a] : 0.0);
   });
 }
 
@@ -216,21 +212,16 @@ void NewtonOperator::precondition(const Vec& v, Vec& zz) {
   const Vec& wgt = ws_.wgt;
   for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
     const double iw = 1.0 / wgt[e];
-    b.rp[c] = -v[4 * e] * iw;
-    b.ru[c] = -v[4 * e + 1] * iw;
-    b.rv[c] = -v[4 * e + 2] * iw;
-    b.rw[c] = -v[4 * e + 3] * iw;
+    for (int a = 0; a < kVars; ++a) b.res[a][c] = -v[4 * e + a] * iw;
   });
   for (std::size_t n = 0; n < blocks_.size(); ++n) {
     blocks_[n].rad = ws_.rad0[n];
-    if (ws_.coarse.empty()) lusgs_solve(blocks_[n], s_, tc_);
-    else multilevel_solve(blocks_[n], s_, tc_, ws_.coarse[n]);
+    const LineFactors* lines = ws_.lines.empty() ? nullptr : &ws_.lines[n];
+    if (ws_.coarse.empty()) relaxation_solve(blocks_[n], s_, tc_, lines);
+    else multilevel_solve(blocks_[n], s_, tc_, ws_.coarse[n], lines);
   }
   for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
-    zz[4 * e] = b.dp[c];
-    zz[4 * e + 1] = b.du[c];
-    zz[4 * e + 2] = b.dv[c];
-    zz[4 * e + 3] = b.dw[c];
+    for (int a = 0; a < kVars; ++a) zz[4 * e + a] = b.dq[a][c];
   });
 }
 
@@ -248,10 +239,7 @@ void NewtonOperator::apply(const Vec& zz, Vec& ww) {
   const Vec &wgt = ws_.wgt, &ptd = ws_.ptd, &f0 = ws_.f0;
   for_cells(blocks_, lay_, [&](Block& b, std::size_t c, std::size_t e) {
     const double wg = wgt[e], pt = ptd[e];
-    ww[4 * e] = (wg * b.rp[c] - f0[4 * e]) * ie + pt * zz[4 * e];
-    ww[4 * e + 1] = (wg * b.ru[c] - f0[4 * e + 1]) * ie + pt * zz[4 * e + 1];
-    ww[4 * e + 2] = (wg * b.rv[c] - f0[4 * e + 2]) * ie + pt * zz[4 * e + 2];
-    ww[4 * e + 3] = (wg * b.rw[c] - f0[4 * e + 3]) * ie + pt * zz[4 * e + 3];
+    for (int a = 0; a < kVars; ++a) ww[4 * e + a] = (wg * b.res[a][c] - f0[4 * e + a]) * ie + pt * zz[4 * e + a];
   });
   set_state(nullptr, 0);
 }

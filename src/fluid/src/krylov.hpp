@@ -22,6 +22,7 @@ struct KrylovWorkspace {
   std::vector<std::vector<double>> basis;
   std::vector<std::array<std::vector<double>, 3>> rad0;
   std::vector<CoarseHierarchy> coarse;  // per block, when FluidSettings::coarse_levels > 0
+  std::vector<LineFactors> lines;       // per block, when FluidSettings::line_implicit
   std::vector<double> partial;  // chunk partial sums of the fused dot products
   int reorthogonalised = 0;     // Gram-Schmidt second passes in the last step (diagnostics)
 };
@@ -31,7 +32,7 @@ struct KrylovStep {
   double estimate = 0;    // GMRES estimate of the weighted residual RMS after the step
 };
 
-// Preconditions: ghost cells filled, residual (rp..rw) and spectral radii (rad) computed at the
+// Preconditions: ghost cells filled, residual (res) and spectral radii (rad) computed at the
 // current state of every block. Runs up to `max_inner` GMRES iterations (each one LU-SGS solve
 // and one residual evaluation), stops early when the estimated RMS of R / (V (1 + sigma))
 // falls below `target_rms`, then adds the correction to the state (ghosts left stale).

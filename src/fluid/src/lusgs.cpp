@@ -1,52 +1,49 @@
 // LU-SGS relaxation (Yoon & Jameson 1988) with a scalar diagonal per cell (docs/fluid.md,
 // "Pseudo-time relaxation"), swept over the hyperplanes j + k = m with rows along i.
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "kernels.hpp"
 #include "residual.hpp"
+#include "stencil.hpp"
 
 namespace flexfly::fluid {
 namespace {
 
 using kernel::Q;
 
+using RowTerms = Fields;  // one entry per cell of the row
+
+// h += A dq / 2 + r dq: the off-diagonal term of one neighbour (J = A dq).
+inline void add_neighbour(double* h, const Q& J, const Q& dq, double r) {
+  const auto jv = kernel::as_array(J), dv = kernel::as_array(dq);
+  for (int a = 0; a < kVars; ++a) h[a] += 0.5 * jv[a] + r * dv[a];
+}
+
 // Off-diagonal term of one neighbour: t = A(q_nb) dq_nb / 2 + sign r dq_nb, for a row of n cells
 // c0 + i whose neighbour is c0 + i + nb, with the face metrics and radii at c0 + i + mo.
 // Branch-free on raw pointers: the j and k neighbours of a row lie on a hyperplane already
 // swept, so this part of the sweep vectorises; only the i recurrence stays scalar.
-struct RowTerms {
-  std::vector<double> p, u, v, w;
-  void resize(std::size_t n) {
-    for (auto* a : {&p, &u, &v, &w}) a->resize(n);
-  }
-};
-
 FLEXFLY_VECTOR_CLONES
 void neighbour_row(const Block& b, int d, std::size_t c0, int n, std::ptrdiff_t nb, std::ptrdiff_t mo,
                    double sign, double beta, RowTerms& t) {
-  const double *P = b.p.data(), *U = b.u.data(), *V = b.v.data(), *W = b.w.data();
-  const double *DP = b.dp.data(), *DU = b.du.data(), *DV = b.dv.data(), *DW = b.dw.data();
+  const double *P = b.q[kP].data(), *U = b.q[kU].data(), *V = b.q[kV].data(), *W = b.q[kW].data();
+  const double *DP = b.dq[kP].data(), *DU = b.dq[kU].data(), *DV = b.dq[kV].data(), *DW = b.dq[kW].data();
+  double* __restrict tq[kVars];
+  for (int a = 0; a < kVars; ++a) tq[a] = t[a].data();
   const double *SX = b.sx[d].data(), *SY = b.sy[d].data(), *SZ = b.sz[d].data(), *WF = b.wf[d].data();
   const double* RAD = b.rad[d].data();
-  double* __restrict tp = t.p.data();
-  double* __restrict tu = t.u.data();
-  double* __restrict tv = t.v.data();
-  double* __restrict tw = t.w.data();
   for (int i = 0; i < n; ++i) {
     const auto c = std::ptrdiff_t(c0) + i, o = c + nb, m = c + mo;
     const Q dq{DP[o], DU[o], DV[o], DW[o]};
     const Q J = kernel::jacobian_apply({P[o], U[o], V[o], W[o]}, dq, SX[m], SY[m], SZ[m], WF[m], beta);
     const double r = sign * RAD[m];
-    tp[i] = 0.5 * J.p + r * dq.p;
-    tu[i] = 0.5 * J.u + r * dq.u;
-    tv[i] = 0.5 * J.v + r * dq.v;
-    tw[i] = 0.5 * J.w + r * dq.w;
+    const auto jv = kernel::as_array(J), dv = kernel::as_array(dq);
+    for (int a = 0; a < kVars; ++a) tq[a][i] = 0.5 * jv[a] + r * dv[a];
   }
 }
 
-inline Q load(const Block& b, std::size_t c) { return {b.p[c], b.u[c], b.v[c], b.w[c]}; }
-inline Q load_d(const Block& b, std::size_t c) { return {b.dp[c], b.du[c], b.dv[c], b.dw[c]}; }
 
 // The constants of one LU-SGS solve.
 struct Sweep {
@@ -88,25 +85,21 @@ void lusgs_forward(Block& b, const Sweep& w, RowTerms& t1, RowTerms& t2) {
       if (k > 0) neighbour_row(b, 2, c0, ni, -w.st[2], 0, 1.0, beta, t2);
       for (int i = 0; i < ni; ++i) {
         const std::size_t c = c0 + std::size_t(i);
-        double hp = -b.rp[c], hu = -b.ru[c], hv = -b.rv[c], hw = -b.rw[c];
+        double h[kVars];
+        for (int a = 0; a < kVars; ++a) h[a] = -b.res[a][c];
         if (i > 0) {
           const std::size_t nb = c - 1;
-          const Q dq = load_d(b, nb);
-          const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][c], b.sy[0][c], b.sz[0][c], b.wf[0][c], beta);
-          const double r = b.rad[0][c];
-          hp += 0.5 * J.p + r * dq.p;
-          hu += 0.5 * J.u + r * dq.u;
-          hv += 0.5 * J.v + r * dq.v;
-          hw += 0.5 * J.w + r * dq.w;
+          const Q dq = load(b.dq, nb);
+          const Q J = kernel::jacobian_apply(load(b.q, nb), dq, b.sx[0][c], b.sy[0][c], b.sz[0][c], b.wf[0][c], beta);
+          add_neighbour(h, J, dq, b.rad[0][c]);
         }
-        const auto a = std::size_t(i);
-        if (j > 0) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
-        if (k > 0) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
-        const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
-        b.dp[c] = hp / dpp;
-        b.du[c] = hu / duu;
-        b.dv[c] = hv / duu;
-        b.dw[c] = hw / duu;
+        const auto n = std::size_t(i);
+        const double dp = b.diag[c], du = dp + time_fac * b.vol[c];
+        for (int a = 0; a < kVars; ++a) {
+          if (j > 0) h[a] += t1[a][n];
+          if (k > 0) h[a] += t2[a][n];
+          b.dq[a][c] = h[a] / (a == kP ? dp : du);
+        }
       }
     }
   }
@@ -127,25 +120,21 @@ void lusgs_backward(Block& b, const Sweep& w, RowTerms& t1, RowTerms& t2) {
       if (k < nk - 1) neighbour_row(b, 2, c0, ni, st[2], st[2], -1.0, beta, t2);
       for (int i = ni - 1; i >= 0; --i) {
         const std::size_t c = c0 + std::size_t(i);
-        double hp = 0, hu = 0, hv = 0, hw = 0;
+        double h[kVars] = {0, 0, 0, 0};
         if (i < ni - 1) {
           const std::size_t nb = c + 1;
-          const Q dq = load_d(b, nb);
-          const Q J = kernel::jacobian_apply(load(b, nb), dq, b.sx[0][nb], b.sy[0][nb], b.sz[0][nb], b.wf[0][nb], beta);
-          const double r = b.rad[0][nb];
-          hp += 0.5 * J.p - r * dq.p;
-          hu += 0.5 * J.u - r * dq.u;
-          hv += 0.5 * J.v - r * dq.v;
-          hw += 0.5 * J.w - r * dq.w;
+          const Q dq = load(b.dq, nb);
+          const Q J =
+              kernel::jacobian_apply(load(b.q, nb), dq, b.sx[0][nb], b.sy[0][nb], b.sz[0][nb], b.wf[0][nb], beta);
+          add_neighbour(h, J, dq, -b.rad[0][nb]);
         }
-        const auto a = std::size_t(i);
-        if (j < nj - 1) hp += t1.p[a], hu += t1.u[a], hv += t1.v[a], hw += t1.w[a];
-        if (k < nk - 1) hp += t2.p[a], hu += t2.u[a], hv += t2.v[a], hw += t2.w[a];
-        const double dpp = b.diag[c], duu = dpp + time_fac * b.vol[c];
-        b.dp[c] -= hp / dpp;
-        b.du[c] -= hu / duu;
-        b.dv[c] -= hv / duu;
-        b.dw[c] -= hw / duu;
+        const auto n = std::size_t(i);
+        const double dp = b.diag[c], du = dp + time_fac * b.vol[c];
+        for (int a = 0; a < kVars; ++a) {
+          if (j < nj - 1) h[a] += t1[a][n];
+          if (k < nk - 1) h[a] += t2[a][n];
+          b.dq[a][c] -= h[a] / (a == kP ? dp : du);
+        }
       }
     }
   }
@@ -161,8 +150,8 @@ void lusgs_solve(Block& b, const FluidSettings& s, const TimeContext& tc) {
   {
     lusgs_diagonal(b, w, tau_fac);
     RowTerms t1, t2;
-    t1.resize(std::size_t(w.ni));
-    t2.resize(std::size_t(w.ni));
+    for (auto* t : {&t1, &t2})
+      for (auto& a : *t) a.resize(std::size_t(w.ni));
     lusgs_forward(b, w, t1, t2);
     lusgs_backward(b, w, t1, t2);
   }
@@ -176,10 +165,7 @@ void lusgs_update(Block& b, const FluidSettings& s, const TimeContext& tc) {
     for (int j = 0; j < nj; ++j)
       for (int i = 0; i < ni; ++i) {
         const std::size_t c = b.cell(i, j, k);
-        b.p[c] += b.dp[c];
-        b.u[c] += b.du[c];
-        b.v[c] += b.dv[c];
-        b.w[c] += b.dw[c];
+        for (int a = 0; a < kVars; ++a) b.q[a][c] += b.dq[a][c];
       }
 }
 

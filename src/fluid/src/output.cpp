@@ -14,9 +14,9 @@ Mat3 cell_velocity_gradient(const Block& b, int i, int j, int k) {
     const std::size_t up = c + std::size_t(b.stride(d)), dn = c - std::size_t(b.stride(d));
     const Vec3 s_lo(b.sx[d][c], b.sy[d][c], b.sz[d][c]);
     const Vec3 s_hi(b.sx[d][up], b.sy[d][up], b.sz[d][up]);
-    const Vec3 u0(b.u[c], b.v[c], b.w[c]);
-    const Vec3 u_hi = 0.5 * (u0 + Vec3(b.u[up], b.v[up], b.w[up]));
-    const Vec3 u_lo = 0.5 * (u0 + Vec3(b.u[dn], b.v[dn], b.w[dn]));
+    const Vec3 u0 = velocity(b.q, c);
+    const Vec3 u_hi = 0.5 * (u0 + velocity(b.q, up));
+    const Vec3 u_lo = 0.5 * (u0 + velocity(b.q, dn));
     G += u_hi * s_hi.transpose() - u_lo * s_lo.transpose();
   }
   return G / b.vol[c];
@@ -38,8 +38,9 @@ std::string write_vtk(const FluidSolver& solver, const std::string& dir, const s
       for (int j = 0; j < b.nj; ++j)
         for (int i = 0; i < b.ni; ++i) {
           const std::size_t c = b.cell(i, j, k);
-          vel.values.insert(vel.values.end(), {b.u[c], b.v[c], b.w[c]});
-          pres.values.push_back(b.p[c]);
+          const Vec3 u = velocity(b.q, c);
+          vel.values.insert(vel.values.end(), {u.x(), u.y(), u.z()});
+          pres.values.push_back(b.q[kP][c]);
           const Mat3 G = cell_velocity_gradient(b, i, j, k);
           vort.values.insert(vort.values.end(), {G(2, 1) - G(1, 2), G(0, 2) - G(2, 0), G(1, 0) - G(0, 1)});
           const Mat3 S = 0.5 * (G + G.transpose()), W = 0.5 * (G - G.transpose());

@@ -11,10 +11,6 @@ namespace {
 
 using kernel::Q;
 
-inline Q load(const Block& b, std::ptrdiff_t c) {
-  return {b.p[std::size_t(c)], b.u[std::size_t(c)], b.v[std::size_t(c)], b.w[std::size_t(c)]};
-}
-
 struct FaceOut {
   Q f;
   double rad;
@@ -44,7 +40,7 @@ inline FaceOut face_flux(const Block& b, const FluidSettings& s, int d, std::ptr
     special = &b.bc[std::size_t(2 * d + 1)].type;
     interior_side = 0;
   }
-  const Q qL = load(b, L), qR = load(b, R);
+  const Q qL = load(b.q, std::size_t(L)), qR = load(b.q, std::size_t(R));
   if (special) {
     const Q qi = interior_side == 1 ? qR : qL;
     const Q mean{qi.p, 0.5 * (qL.u + qR.u), 0.5 * (qL.v + qR.v), 0.5 * (qL.w + qR.w)};
@@ -56,7 +52,7 @@ inline FaceOut face_flux(const Block& b, const FluidSettings& s, int d, std::ptr
       l = qL;
       r = qR;
     } else {
-      const Q qLL = load(b, L - sd), qRR = load(b, R + sd);
+      const Q qLL = load(b.q, std::size_t(L - sd)), qRR = load(b.q, std::size_t(R + sd));
       const double k = s.muscl_kappa;
       const bool lim = s.limiter;
       l = {kernel::muscl_left(qLL.p, qL.p, qR.p, k, lim), kernel::muscl_left(qLL.u, qL.u, qR.u, k, lim),
@@ -83,9 +79,11 @@ inline FaceOut face_flux(const Block& b, const FluidSettings& s, int d, std::ptr
 // bits), written on raw pointers without branches so that GCC vectorises the row. Writes the
 // fluxes and the face spectral radii into the row buffers.
 struct FluxRow {
-  std::vector<double> p, u, v, w, rad;
+  Fields f;
+  std::vector<double> rad;
   void resize(std::size_t n) {
-    for (auto* a : {&p, &u, &v, &w, &rad}) a->resize(n);
+    for (auto& a : f) a.resize(n);
+    rad.resize(n);
   }
 };
 
@@ -96,10 +94,10 @@ void flux_row(const FaceStencil& stencil, const FluidSettings& s, std::ptrdiff_t
   const FaceStencil fs = stencil;
   const double beta = s.beta, inv_re = 1.0 / s.reynolds, k = s.muscl_kappa;
   const std::ptrdiff_t sd = fs.sd;
-  double* __restrict op = out.p.data();
-  double* __restrict ou = out.u.data();
-  double* __restrict ov = out.v.data();
-  double* __restrict ow = out.w.data();
+  double* __restrict op = out.f[kP].data();
+  double* __restrict ou = out.f[kU].data();
+  double* __restrict ov = out.f[kV].data();
+  double* __restrict ow = out.f[kW].data();
   double* __restrict orad = out.rad.data();
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
@@ -113,8 +111,8 @@ void flux_row(const FaceStencil& stencil, const FluidSettings& s, std::ptrdiff_t
     auto right = [&](const double* q) {
       return FirstOrder ? q[R] : kernel::muscl_right(q[L], q[R], q[RR], k, Limit);
     };
-    const Q l{left(fs.p), left(fs.u), left(fs.v), left(fs.w)};
-    const Q r{right(fs.p), right(fs.u), right(fs.v), right(fs.w)};
+    const Q l{left(fs.q[kP]), left(fs.q[kU]), left(fs.q[kV]), left(fs.q[kW])};
+    const Q r{right(fs.q[kP]), right(fs.q[kU]), right(fs.q[kV]), right(fs.q[kW])};
     double rad;
     Q f = kernel::roe_flux(l, r, sx, sy, sz, wf, beta, rad);
     const auto G = fs.gradient(L, R);
@@ -142,15 +140,10 @@ void flux_row(const FaceStencil& fs, const FluidSettings& s, std::ptrdiff_t c0, 
 
 // Adds sign * F(face) to the residual of cell c0 + i, for the n faces of a row.
 inline void accumulate_row(Block& b, std::size_t c0, int n, double sign, const FluxRow& f) {
-  double* __restrict rp = b.rp.data() + c0;
-  double* __restrict ru = b.ru.data() + c0;
-  double* __restrict rv = b.rv.data() + c0;
-  double* __restrict rw = b.rw.data() + c0;
-  for (int i = 0; i < n; ++i) {
-    rp[i] += sign * f.p[std::size_t(i)];
-    ru[i] += sign * f.u[std::size_t(i)];
-    rv[i] += sign * f.v[std::size_t(i)];
-    rw[i] += sign * f.w[std::size_t(i)];
+  for (int a = 0; a < kVars; ++a) {
+    double* __restrict r = b.res[a].data() + c0;
+    const double* __restrict fa = f.f[a].data();
+    for (int i = 0; i < n; ++i) r[i] += sign * fa[i];
   }
 }
 
@@ -169,10 +162,8 @@ void face_row_across(Block& b, const FluidSettings& s, const FaceStencil& fs, in
       const auto c = std::ptrdiff_t(c0) + i;
       const FaceOut o = face_flux(b, s, d, c, f, nd);
       b.rad[d][std::size_t(c)] = o.rad;
-      buf.p[std::size_t(i)] = o.f.p;
-      buf.u[std::size_t(i)] = o.f.u;
-      buf.v[std::size_t(i)] = o.f.v;
-      buf.w[std::size_t(i)] = o.f.w;
+      const auto fo = kernel::as_array(o.f);
+      for (int a = 0; a < kVars; ++a) buf.f[a][std::size_t(i)] = fo[a];
     }
   } else {
     flux_row(fs, s, std::ptrdiff_t(c0), ni, buf);
@@ -194,19 +185,35 @@ void face_row_along(Block& b, const FluidSettings& s, const FaceStencil& fs, int
   if (ni > 1) flux_row(fs, s, c0 + 1, ni - 1, buf);
   std::copy(buf.rad.begin(), buf.rad.begin() + (ni - 1), b.rad[0].begin() + c0 + 1);
   // Face i (i = 1..ni-1) sits at buf[i - 1].
-  double* __restrict rp = b.rp.data() + c0;
-  double* __restrict ru = b.ru.data() + c0;
-  double* __restrict rv = b.rv.data() + c0;
-  double* __restrict rw = b.rw.data() + c0;
-  for (int i = 0; i < ni; ++i) {
-    const std::size_t lo = std::size_t(i) - 1, hi = std::size_t(i);
-    const Q fl = i == 0 ? end[0].f : Q{buf.p[lo], buf.u[lo], buf.v[lo], buf.w[lo]};
-    const Q fr = i == ni - 1 ? end[1].f : Q{buf.p[hi], buf.u[hi], buf.v[hi], buf.w[hi]};
-    rp[i] = (rp[i] - fl.p) + fr.p;
-    ru[i] = (ru[i] - fl.u) + fr.u;
-    rv[i] = (rv[i] - fl.v) + fr.v;
-    rw[i] = (rw[i] - fl.w) + fr.w;
+  const auto f0 = kernel::as_array(end[0].f), f1 = kernel::as_array(end[1].f);
+  for (int a = 0; a < kVars; ++a) {
+    double* __restrict r = b.res[a].data() + c0;
+    const double* __restrict fb = buf.f[a].data();
+    for (int i = 0; i < ni; ++i) {
+      const double fl = i == 0 ? f0[a] : fb[i - 1];
+      const double fr = i == ni - 1 ? f1[a] : fb[i];
+      r[i] = (r[i] - fl) + fr;
+    }
   }
+}
+
+// The cell terms of cell c: physical time (BDF, on the velocity), source, fortified-solution
+// forcing.
+inline void add_cell_terms(Block& b, const TimeContext& tc, double inv_dt, bool has_src, std::size_t c) {
+  const double V = b.vol[c];
+  if (tc.order == 2) {
+    const double t0 = tc.bdf.a0 * V * inv_dt, t1 = tc.bdf.a1 * b.vol_n[c] * inv_dt,
+                 t2 = tc.bdf.a2 * b.vol_nm1[c] * inv_dt;
+    for (int a = kU; a <= kW; ++a) b.res[a][c] += t0 * b.q[a][c] + t1 * b.q_n[a][c] + t2 * b.q_nm1[a][c];
+  } else if (tc.order == 1) {
+    const double t0 = V * inv_dt, t1 = -b.vol_n[c] * inv_dt;
+    for (int a = kU; a <= kW; ++a) b.res[a][c] += t0 * b.q[a][c] + t1 * b.q_n[a][c];
+  }
+  if (has_src)
+    for (int a = 0; a < kVars; ++a) b.res[a][c] -= V * b.src[a][c];
+  const double sg = b.sigma[c];
+  if (sg != 0)
+    for (int a = 0; a < kVars; ++a) b.res[a][c] += sg * V * (b.q[a][c] - b.q_fort[a][c]);
 }
 
 }  // namespace
@@ -222,7 +229,7 @@ ResidualNorms compute_residual(Block& b, const FluidSettings& s, const TimeConte
       for (int j = 0; j < nj; ++j)
         for (int i = 0; i < ni; ++i) {
           const std::size_t c = b.cell(i, j, k);
-          b.rp[c] = b.ru[c] = b.rv[c] = b.rw[c] = 0;
+          for (auto& r : b.res) r[c] = 0;
         }
     // Faces in rows along i. i-faces and j-faces: rows in one k-plane touch only that plane;
     // k-faces: rows at fixed j touch only that j.
@@ -239,43 +246,18 @@ ResidualNorms compute_residual(Block& b, const FluidSettings& s, const TimeConte
       for (int f = 0; f <= nk; ++f) face_row_across(b, s, fs2, 2, f, j, 0, buf);
     // Cell terms: physical time (BDF), source, fortified-solution forcing.
     const double inv_dt = 1.0 / tc.dt;
-    const bool has_src = !b.sp.empty();
+    const bool has_src = !b.src[kP].empty();
 #pragma omp for schedule(static)
     for (int k = 0; k < nk; ++k)
       for (int j = 0; j < nj; ++j)
         for (int i = 0; i < ni; ++i) {
           const std::size_t c = b.cell(i, j, k);
-          const double V = b.vol[c];
-          if (tc.order == 2) {
-            const double a = tc.bdf.a0 * V * inv_dt, bb = tc.bdf.a1 * b.vol_n[c] * inv_dt,
-                         cc = tc.bdf.a2 * b.vol_nm1[c] * inv_dt;
-            b.ru[c] += a * b.u[c] + bb * b.u_n[c] + cc * b.u_nm1[c];
-            b.rv[c] += a * b.v[c] + bb * b.v_n[c] + cc * b.v_nm1[c];
-            b.rw[c] += a * b.w[c] + bb * b.w_n[c] + cc * b.w_nm1[c];
-          } else if (tc.order == 1) {
-            const double a = V * inv_dt, bb = -b.vol_n[c] * inv_dt;
-            b.ru[c] += a * b.u[c] + bb * b.u_n[c];
-            b.rv[c] += a * b.v[c] + bb * b.v_n[c];
-            b.rw[c] += a * b.w[c] + bb * b.w_n[c];
-          }
-          if (has_src) {
-            b.rp[c] -= V * b.sp[c];
-            b.ru[c] -= V * b.su[c];
-            b.rv[c] -= V * b.sv[c];
-            b.rw[c] -= V * b.sw[c];
-          }
-          const double sg = b.sigma[c];
-          if (sg != 0) {
-            b.rp[c] += sg * V * (b.p[c] - b.pf[c]);
-            b.ru[c] += sg * V * (b.u[c] - b.uf[c]);
-            b.rv[c] += sg * V * (b.v[c] - b.vf[c]);
-            b.rw[c] += sg * V * (b.w[c] - b.wfort[c]);
-          }
+          add_cell_terms(b, tc, inv_dt, has_src, c);
           // Norms over computed cells only: fringe and hole cells are forced to q_f.
           if (b.iblank[c] != 1) continue;
           ++computed;
-          const double iv = 1.0 / V;
-          const double rp = b.rp[c] * iv, ru = b.ru[c] * iv, rv = b.rv[c] * iv, rw = b.rw[c] * iv;
+          const double iv = 1.0 / b.vol[c];
+          const double rp = b.res[kP][c] * iv, ru = b.res[kU][c] * iv, rv = b.res[kV][c] * iv, rw = b.res[kW][c] * iv;
           sum_p += rp * rp;
           sum_u += ru * ru + rv * rv + rw * rw;
         }
@@ -293,10 +275,8 @@ bool find_nonfinite(const Block& b, int& i, int& j, int& k) {
     for (j = 0; j < b.nj; ++j)
       for (i = 0; i < b.ni; ++i) {
         const std::size_t c = b.cell(i, j, k);
-        if (!std::isfinite(b.p[c]) || !std::isfinite(b.u[c]) || !std::isfinite(b.v[c]) ||
-            !std::isfinite(b.w[c]) || !std::isfinite(b.rp[c]) || !std::isfinite(b.ru[c]) ||
-            !std::isfinite(b.rv[c]) || !std::isfinite(b.rw[c]))
-          return true;
+        for (int a = 0; a < kVars; ++a)
+          if (!std::isfinite(b.q[a][c]) || !std::isfinite(b.res[a][c])) return true;
       }
   return false;
 }

@@ -24,7 +24,7 @@ ResidualNorms compute_residual(Block& b, const FluidSettings& s, const TimeConte
 
 // The LU-SGS approximate solve dq = -M^{-1} R with M = (D + L) D^{-1} (D + U) (scalar diagonal
 // D from the spectral radii of the last residual evaluation, BDF term on the momentum rows):
-// reads the residual arrays (rp..rw) and the state, writes the correction (dp..dw).
+// reads the residual `res` and the state, writes the correction `dq`.
 void lusgs_solve(Block& b, const FluidSettings& s, const TimeContext& tc);
 
 // One LU-SGS relaxation (Yoon & Jameson 1988, scalar diagonal): forward and backward sweeps

@@ -68,8 +68,9 @@ CellIndex worst_residual_cell(const std::vector<Block>& blocks) {
         for (int i = 0; i < b.ni; ++i) {
           const std::size_t c = b.cell(i, j, k);
           if (b.iblank[c] != 1) continue;
-          const double r = (std::abs(b.rp[c]) + std::abs(b.ru[c]) + std::abs(b.rv[c]) + std::abs(b.rw[c])) /
-                           b.vol[c];
+          double r = 0;
+          for (const auto& ra : b.res) r += std::abs(ra[c]);
+          r /= b.vol[c];
           if (r > worst) {
             worst = r;
             w = {int(n), i, j, k};
@@ -163,16 +164,13 @@ void FluidSolver::update_geometry(bool moved) {
 void FluidSolver::update_sources(double t) {
   if (!s_.source) return;
   for (auto& b : blocks_) {
-    for (auto* a : {&b.sp, &b.su, &b.sv, &b.sw}) a->assign(b.cells_ext(), 0.0);
+    for (auto& a : b.src) a.assign(b.cells_ext(), 0.0);
     for (int k = 0; k < b.nk; ++k)
       for (int j = 0; j < b.nj; ++j)
         for (int i = 0; i < b.ni; ++i) {
           const std::size_t c = b.cell(i, j, k);
           const State q = s_.source(Vec3(b.xc[c], b.yc[c], b.zc[c]), t);
-          b.sp[c] = q[0];
-          b.su[c] = q[1];
-          b.sv[c] = q[2];
-          b.sw[c] = q[3];
+          for (int a = 0; a < kVars; ++a) b.src[a][c] = q[a];
         }
   }
 }
@@ -213,19 +211,10 @@ void FluidSolver::initialise(const std::function<State(const Vec3& x)>& q0) {
     for (int d = 0; d < 3; ++d) std::fill(b.wf[d].begin(), b.wf[d].end(), 0.0);
     for (std::size_t c = 0; c < b.cells_ext(); ++c) {
       const State q = q0(Vec3(b.xc[c], b.yc[c], b.zc[c]));
-      b.p[c] = q[0];
-      b.u[c] = q[1];
-      b.v[c] = q[2];
-      b.w[c] = q[3];
+      for (int a = 0; a < kVars; ++a) b.q[a][c] = q[a];
     }
-    b.p_n = b.p;
-    b.u_n = b.u;
-    b.v_n = b.v;
-    b.w_n = b.w;
-    b.p_nm1 = b.p;
-    b.u_nm1 = b.u;
-    b.v_nm1 = b.v;
-    b.w_nm1 = b.w;
+    b.q_n = b.q;
+    b.q_nm1 = b.q;
   }
   time_ = 0;
   dt_last_ = 0;
@@ -300,10 +289,7 @@ void FluidSolver::extrapolate_state() {
           const std::size_t c = b.cell(i, j, k);
           // Fringe and hole cells are set by the fortified term (frozen holes must keep q_f).
           if (b.iblank[c] != 1) continue;
-          b.p[c] = b.p_n[c] + w * (b.p_n[c] - b.p_nm1[c]);
-          b.u[c] = b.u_n[c] + w * (b.u_n[c] - b.u_nm1[c]);
-          b.v[c] = b.v_n[c] + w * (b.v_n[c] - b.v_nm1[c]);
-          b.w[c] = b.w_n[c] + w * (b.w_n[c] - b.w_nm1[c]);
+          for (int a = 0; a < kVars; ++a) b.q[a][c] = b.q_n[a][c] + w * (b.q_n[a][c] - b.q_nm1[a][c]);
         }
   }
 }
@@ -322,14 +308,8 @@ StepReport FluidSolver::step() {
     b.x_n = b.x;
     std::swap(b.vol_nm1, b.vol_n);
     b.vol_n = b.vol;
-    std::swap(b.p_nm1, b.p_n);
-    std::swap(b.u_nm1, b.u_n);
-    std::swap(b.v_nm1, b.v_n);
-    std::swap(b.w_nm1, b.w_n);
-    b.p_n = b.p;
-    b.u_n = b.u;
-    b.v_n = b.v;
-    b.w_n = b.w;
+    std::swap(b.q_nm1, b.q_n);
+    b.q_n = b.q;
   }
   if (motion_) {
     std::vector<Vec3> cur;
@@ -358,7 +338,7 @@ StepReport FluidSolver::step() {
 StepReport FluidSolver::solve_steady(int max_iterations) {
   if (!initialised_) throw InputError("fluid: solve_steady() before initialise()");
   if (!s_.steady) throw InputError("fluid: solve_steady() needs settings.steady = true");
-  for (auto& b : blocks_) b.p_n = b.p, b.u_n = b.u, b.v_n = b.v, b.w_n = b.w;
+  for (auto& b : blocks_) b.q_n = b.q;
   StepReport rep = relax(max_iterations, time_);
   rep.time = time_;
   log::info("fluid steady: {} iterations, residual {:.3e} -> {:.3e}, div {:.3e}", rep.subiterations, rep.residual0,

@@ -5,20 +5,21 @@
 
 namespace flexfly::fluid {
 
+// The state of cell c of a set of fields as a kernel point value.
+inline kernel::Q load(const Fields& f, std::size_t c) { return {f[kP][c], f[kU][c], f[kV][c], f[kW][c]}; }
+
 // Raw views of the arrays a face of direction d reads: the state, the metric vectors of the
 // three directions, the volumes. Plain pointers, so that a loop over a row of faces carries no
 // vector bounds or aliasing questions and can be vectorised (residual.cpp).
 struct FaceStencil {
-  const double *p, *u, *v, *w, *vol;
+  const double* q[kVars];  // p, u, v, w
+  const double* vol;
   const double *sx[3], *sy[3], *sz[3], *wf;  // sx[0..2]: directions d, e1, e2
   std::ptrdiff_t sd, s1, s2;                 // strides of d, e1 = d + 1, e2 = d + 2 (mod 3)
 
   FaceStencil(const Block& b, int d) {
     const int e[3] = {d, (d + 1) % 3, (d + 2) % 3};
-    p = b.p.data();
-    u = b.u.data();
-    v = b.v.data();
-    w = b.w.data();
+    for (int a = 0; a < kVars; ++a) q[a] = b.q[a].data();
     vol = b.vol.data();
     for (int a = 0; a < 3; ++a) {
       sx[a] = b.sx[e[a]].data();
@@ -46,13 +47,12 @@ struct FaceStencil {
       m[a][1] = 0.25 * (sy[a][L] + sy[a][L + se] + sy[a][R] + sy[a][R + se]);
       m[a][2] = 0.25 * (sz[a][L] + sz[a][L + se] + sz[a][R] + sz[a][R + se]);
     }
-    const double* f[3] = {u, v, w};
     kernel::FaceGradient G;
     for (int a = 0; a < 3; ++a) {
-      const double* q = f[a];
-      const double dn = q[R] - q[L];
-      const double d1 = 0.25 * (q[L + s1] - q[L - s1] + q[R + s1] - q[R - s1]);
-      const double d2 = 0.25 * (q[L + s2] - q[L - s2] + q[R + s2] - q[R - s2]);
+      const double* u = q[kU + a];
+      const double dn = u[R] - u[L];
+      const double d1 = 0.25 * (u[L + s1] - u[L - s1] + u[R + s1] - u[R - s1]);
+      const double d2 = 0.25 * (u[L + s2] - u[L - s2] + u[R + s2] - u[R - s2]);
       for (int c = 0; c < 3; ++c) G.g[a][c] = inv_v * (m[0][c] * dn + m[1][c] * d1 + m[2][c] * d2);
     }
     return G;

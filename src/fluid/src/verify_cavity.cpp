@@ -46,7 +46,7 @@ CavityResult run_cavity(double re, int n, double stretch, double beta, double dr
   for (int j = 0; j < n; ++j) {
     const std::size_t c0 = b.cell(h - 1, j, 0), c1 = b.cell(h, j, 0);
     r.y.push_back(0.5 * (b.yc[c0] + b.yc[c1]));
-    r.u.push_back(0.5 * (b.u[c0] + b.u[c1]));
+    r.u.push_back(0.5 * (b.q[kU][c0] + b.q[kU][c1]));
   }
   r.y.push_back(1);
   r.u.push_back(1);
@@ -55,7 +55,7 @@ CavityResult run_cavity(double re, int n, double stretch, double beta, double dr
   for (int i = 0; i < n; ++i) {
     const std::size_t c0 = b.cell(i, h - 1, 0), c1 = b.cell(i, h, 0);
     r.x.push_back(0.5 * (b.xc[c0] + b.xc[c1]));
-    r.v.push_back(0.5 * (b.v[c0] + b.v[c1]));
+    r.v.push_back(0.5 * (b.q[kV][c0] + b.q[kV][c1]));
   }
   r.x.push_back(1);
   r.v.push_back(0);

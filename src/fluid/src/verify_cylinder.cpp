@@ -30,7 +30,7 @@ std::vector<CheckResult> verify_cylinder(const SuiteOptions& opt) {
   for (int j = 0; j + 1 < nj; ++j) {
     const std::size_t a0 = b.cell(ni - 1, j, 0), a1 = b.cell(0, j, 0);
     const std::size_t c0 = b.cell(ni - 1, j + 1, 0), c1 = b.cell(0, j + 1, 0);
-    const double u0 = 0.5 * (b.u[a0] + b.u[a1]), u1 = 0.5 * (b.u[c0] + b.u[c1]);
+    const double u0 = 0.5 * (b.q[kU][a0] + b.q[kU][a1]), u1 = 0.5 * (b.q[kU][c0] + b.q[kU][c1]);
     const double x0 = 0.5 * (b.xc[a0] + b.xc[a1]), x1 = 0.5 * (b.xc[c0] + b.xc[c1]);
     if (u0 < 0 && u1 >= 0) {
       len = x0 + (x1 - x0) * (-u0) / (u1 - u0) - 0.5;

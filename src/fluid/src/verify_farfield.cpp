@@ -57,8 +57,8 @@ VortexRun run_vortex(BcType far, int n_per_r, double extra, double t1, double t2
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx_shared; ++i) {
         const std::size_t c = b.cell(i, j, 0);
-        du.push_back(b.u[c] - 1.0);
-        dv.push_back(b.v[c]);
+        du.push_back(b.q[kU][c] - 1.0);
+        dv.push_back(b.q[kV][c]);
       }
   };
   const int steps1 = int(std::lround(t1 / s.dt)), steps2 = int(std::lround(t2 / s.dt));

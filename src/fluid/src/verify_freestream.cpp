@@ -62,8 +62,8 @@ FreestreamError run_freestream(int n, int steps, bool variable_step) {
     for (int j = 0; j < bl.nj; ++j)
       for (int i = 0; i < bl.ni; ++i) {
         const std::size_t c = bl.cell(i, j, k);
-        e.u = std::max(e.u, (Vec3(bl.u[c], bl.v[c], bl.w[c]) - U).norm());
-        e.p = std::max(e.p, std::abs(bl.p[c] - p_inf));
+        e.u = std::max(e.u, (velocity(bl.q, c) - U).norm());
+        e.p = std::max(e.p, std::abs(bl.q[kP][c] - p_inf));
       }
   return e;
 }

@@ -93,9 +93,9 @@ Level run_level(int n, double re, double beta) {
         const std::size_t c = b.cell(i, j, k);
         const State e = exact_state(Vec3(b.xc[c], b.yc[c], b.zc[c]));
         const double V = b.vol[c];
-        eu += V * (std::pow(b.u[c] - e[1], 2) + std::pow(b.v[c] - e[2], 2) + std::pow(b.w[c] - e[3], 2));
-        ep += V * std::pow(b.p[c] - e[0], 2);
-        pm += V * b.p[c];
+        eu += V * (std::pow(b.q[kU][c] - e[1], 2) + std::pow(b.q[kV][c] - e[2], 2) + std::pow(b.q[kW][c] - e[3], 2));
+        ep += V * std::pow(b.q[kP][c] - e[0], 2);
+        pm += V * b.q[kP][c];
         pme += V * e[0];
         vt += V;
       }

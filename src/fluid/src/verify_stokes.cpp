@@ -73,7 +73,7 @@ std::vector<CheckResult> verify_stokes(const SuiteOptions& opt) {
       while (j + 1 < nj && b.yc[b.cell(0, j + 1, 0)] < depths[m]) ++j;
       const double y0 = b.yc[b.cell(0, j, 0)], y1 = b.yc[b.cell(0, j + 1, 0)];
       const double th = (depths[m] - y0) / (y1 - y0);
-      const double uu = (1 - th) * b.u[b.cell(0, j, 0)] + th * b.u[b.cell(0, j + 1, 0)];
+      const double uu = (1 - th) * b.q[kU][b.cell(0, j, 0)] + th * b.q[kU][b.cell(0, j + 1, 0)];
       A[m] += basis * basis.transpose();
       rhs[m] += basis * uu;
     }

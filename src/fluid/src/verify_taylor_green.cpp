@@ -47,7 +47,7 @@ TgLevel run_tg(int n, double re, double t_end, double dt, int cap, double drop) 
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const std::size_t c = b.cell(i, j, 0);
-        e += 0.5 * b.vol[c] * (b.u[c] * b.u[c] + b.v[c] * b.v[c]);
+        e += 0.5 * b.vol[c] * (b.q[kU][c] * b.q[kU][c] + b.q[kV][c] * b.q[kV][c]);
       }
     return e;
   };
@@ -62,7 +62,7 @@ TgLevel run_tg(int n, double re, double t_end, double dt, int cap, double drop) 
     for (int i = 0; i < n; ++i) {
       const std::size_t c = b.cell(i, j, 0);
       const State e = tg_exact(Vec3(b.xc[c], b.yc[c], b.zc[c]), solver.time(), re);
-      err += b.vol[c] * (std::pow(b.u[c] - e[1], 2) + std::pow(b.v[c] - e[2], 2));
+      err += b.vol[c] * (std::pow(b.q[kU][c] - e[1], 2) + std::pow(b.q[kV][c] - e[2], 2));
       vt += b.vol[c];
     }
   return {n, std::log(e0 / e1) / solver.time(), std::sqrt(err / vt), sub / steps};

@@ -39,7 +39,7 @@ std::vector<double> stokes_profile(double h, int pairs, bool variable, double& s
   subit /= 2 * pairs;
   const Block& b = solver.block(0);
   std::vector<double> u(static_cast<std::size_t>(nj));
-  for (int j = 0; j < nj; ++j) u[std::size_t(j)] = b.u[b.cell(0, j, 0)];
+  for (int j = 0; j < nj; ++j) u[std::size_t(j)] = b.q[kU][b.cell(0, j, 0)];
   return u;
 }
 

@@ -35,15 +35,15 @@ SlabDifference slab_difference(const Block& a, const Block& b, int n) {
   double pa = 0, pb = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      pa += a.p[a.cell(i, j, 0)] / (n * n);
-      pb += b.p[b.cell(i, j, 0)] / (n * n);
+      pa += a.q[kP][a.cell(i, j, 0)] / (n * n);
+      pb += b.q[kP][b.cell(i, j, 0)] / (n * n);
     }
   SlabDifference d;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const std::size_t c = a.cell(i, j, 0);
-      d.du = std::max({d.du, std::abs(a.u[c] - b.u[c]), std::abs(a.v[c] - b.v[c])});
-      d.dp = std::max(d.dp, std::abs((a.p[c] - pa) - (b.p[c] - pb)));
+      d.du = std::max({d.du, std::abs(a.q[kU][c] - b.q[kU][c]), std::abs(a.q[kV][c] - b.q[kV][c])});
+      d.dp = std::max(d.dp, std::abs((a.q[kP][c] - pa) - (b.q[kP][c] - pb)));
     }
   return d;
 }
@@ -123,7 +123,7 @@ TEST(FluidSolver, DivergenceNamesStepBlockCell) {
   for (int d = 0; d < 3; ++d) solver.set_periodic(0, d);
   solver.initialise([](const Vec3& x) { return State{0, std::sin(6.283 * x.y()), 0, 0}; });
   solver.step();
-  solver.block(0).u[solver.block(0).cell(2, 1, 0)] = std::nan("");
+  solver.block(0).q[kU][solver.block(0).cell(2, 1, 0)] = std::nan("");
   try {
     solver.step();
     FAIL() << "expected SolverError";
@@ -148,11 +148,11 @@ TEST(FluidSolver, FortifiedSourceForcesTarget) {
   Block& b = solver.block(0);
   const std::size_t c = b.cell(3, 3, 0);
   b.sigma[c] = 1e8;
-  b.pf[c] = 0.5;
-  b.uf[c] = 0.25;
+  b.q_fort[kP][c] = 0.5;
+  b.q_fort[kU][c] = 0.25;
   solver.solve_steady(400);
-  EXPECT_NEAR(b.u[c], 0.25, 1e-5);
-  EXPECT_NEAR(b.p[c], 0.5, 1e-5);
+  EXPECT_NEAR(b.q[kU][c], 0.25, 1e-5);
+  EXPECT_NEAR(b.q[kP][c], 0.5, 1e-5);
 }
 
 // Checkpoint/restart: a restarted run reproduces the uninterrupted run's forces bit for bit,
@@ -225,7 +225,7 @@ TEST(FluidSolver, ExtrapolatedFirstGuessStartsCloser) {
     for (int n = 0; n < 6; ++n) rep = solver.step();
     residual0 = rep.residual0;
     const Block& b = solver.block(0);
-    u = b.u[b.cell(3, 5, 0)];
+    u = b.q[kU][b.cell(3, 5, 0)];
   };
   double r_plain = 0, r_extra = 0, u_plain = 0, u_extra = 0;
   run(false, r_plain, u_plain);
@@ -334,16 +334,16 @@ TEST(FluidSolver, TwoBlockInterfaceMatchesSingleBlock) {
   EXPECT_TRUE(r1.converged);
   EXPECT_TRUE(r2.converged) << r2.residual / r2.residual0 << " after " << r2.subiterations;
   // The pressure of a closed cavity is defined up to a constant: compare p - p(0, 0).
-  const double p1 = one.block(0).p[one.block(0).cell(0, 0, 0)], p2 = two.block(0).p[two.block(0).cell(0, 0, 0)];
+  const double p1 = one.block(0).q[kP][one.block(0).cell(0, 0, 0)], p2 = two.block(0).q[kP][two.block(0).cell(0, 0, 0)];
   double diff = 0, umax = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const Block& b = two.block(i < n / 2 ? 0 : 1);
       const Block& a = one.block(0);
       const std::size_t c2 = b.cell(i < n / 2 ? i : i - n / 2, j, 0), c1 = a.cell(i, j, 0);
-      diff = std::max({diff, std::abs(b.u[c2] - a.u[c1]), std::abs(b.v[c2] - a.v[c1]),
-                       std::abs((b.p[c2] - p2) - (a.p[c1] - p1))});
-      umax = std::max(umax, std::abs(b.u[c2]));
+      diff = std::max({diff, std::abs(b.q[kU][c2] - a.q[kU][c1]), std::abs(b.q[kV][c2] - a.q[kV][c1]),
+                       std::abs((b.q[kP][c2] - p2) - (a.q[kP][c1] - p1))});
+      umax = std::max(umax, std::abs(b.q[kU][c2]));
     }
   EXPECT_GT(umax, 0.1);
   EXPECT_LT(diff, 1e-8);
@@ -376,7 +376,7 @@ TEST(FluidSolver, TwoThreadsBitIdentical) {
     solver.initialise([](const Vec3& x) { return State{0, 1 + 0.1 * std::sin(6 * x.y()), 0.05 * x.x(), 0}; });
     solver.step();
     omp_set_num_threads(1);
-    return solver.block(0).u;
+    return solver.block(0).q[kU];
   };
   ASSERT_GE(std::size_t(32 * 32 * 16), kParallelMinCells);
   const auto a = run(1), b = run(2);
@@ -409,7 +409,7 @@ TEST(FluidSolver, CoarseCorrectionTwoThreadsBitIdentical) {
     solver.initialise([](const Vec3& x) { return State{0, 1 + 0.1 * std::sin(6 * x.y()), 0.05 * x.x(), 0}; });
     solver.step();
     omp_set_num_threads(1);
-    return solver.block(0).p;
+    return solver.block(0).q[kP];
   };
   ASSERT_GE(std::size_t(28 * 28 * 28), std::max(kParallelMinCells, std::size_t(256 * 82)));
   // Three threads too: each takes a third of a hyperplane's cells, splitting rows unevenly.
@@ -535,16 +535,16 @@ TEST(FluidSolver, SymmetryPlaneMatchesFullDomain) {
   double pm_f = 0, pm_h = 0;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      pm_f += full.p[full.cell(i, j + ny, 0)] / (nx * ny);
-      pm_h += hb.p[hb.cell(i, j, 0)] / (nx * ny);
+      pm_f += full.q[kP][full.cell(i, j + ny, 0)] / (nx * ny);
+      pm_h += hb.q[kP][hb.cell(i, j, 0)] / (nx * ny);
     }
   double du = 0, dp = 0, vmax = 0;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const std::size_t cf = full.cell(i, j + ny, 0), ch = hb.cell(i, j, 0);
-      du = std::max({du, std::abs(full.u[cf] - hb.u[ch]), std::abs(full.v[cf] - hb.v[ch])});
-      dp = std::max(dp, std::abs((full.p[cf] - pm_f) - (hb.p[ch] - pm_h)));
-      vmax = std::max(vmax, std::abs(hb.v[ch]));
+      du = std::max({du, std::abs(full.q[kU][cf] - hb.q[kU][ch]), std::abs(full.q[kV][cf] - hb.q[kV][ch])});
+      dp = std::max(dp, std::abs((full.q[kP][cf] - pm_f) - (hb.q[kP][ch] - pm_h)));
+      vmax = std::max(vmax, std::abs(hb.q[kV][ch]));
     }
   EXPECT_GT(vmax, 0.1);
   EXPECT_LT(du, 1e-8);
@@ -588,7 +588,7 @@ TEST(FluidSolver, CharacteristicFarFieldKeepsUniformStream) {
     for (int j = 0; j < 8; ++j)
       for (int i = 0; i < 8; ++i) {
         const std::size_t c = b.cell(i, j, 0);
-        err = std::max({err, std::abs(b.u[c] - U.x()), std::abs(b.v[c] - U.y()), std::abs(b.p[c] - 0.2)});
+        err = std::max({err, std::abs(b.q[kU][c] - U.x()), std::abs(b.q[kV][c] - U.y()), std::abs(b.q[kP][c] - 0.2)});
       }
     EXPECT_LT(err, steady ? 1e-8 : 1e-12) << (steady ? "steady" : "unsteady");
   }

@@ -64,6 +64,7 @@ struct RevolvingCfdSettings {
   double residual_drop = 1e-3;   // sub-iterations stop at this drop of the residual
   int krylov_dim = 30;           // > 0: Newton-Krylov pseudo-time solver (GMRES dimension)
   int coarse_levels = 0;         // coarse-grid correction of the preconditioner (FluidSettings)
+  bool line_implicit = false;    // line sweep normal to the wing's wall in the preconditioner (FluidSettings)
   overset::Interpolation interpolation = overset::Interpolation::trilinear;  // donor stencils
   int overlap_layers = 0;        // extra overlap of the computed regions (OversetSettings)
   bool implicit_coupling = true; // q_f at every residual evaluation (OversetFlowSettings)

@@ -34,6 +34,18 @@ enum class BcType {
 // Faces of a block: imin, imax, jmin, jmax, kmin, kmax.
 enum BlockFace { imin = 0, imax = 1, jmin = 2, jmax = 3, kmin = 4, kmax = 5 };
 
+// The solution variables, in the order of State: pressure, then the velocity components.
+inline constexpr int kVars = 4;
+enum Var : int { kP = 0, kU = 1, kV = 2, kW = 3 };
+inline constexpr std::array<const char*, kVars> kVarNames = {"p", "u", "v", "w"};
+// One cell field per variable, each contiguous over the extended box.
+using Fields = std::array<std::vector<double>, kVars>;
+// The velocity (u, v, w) of cell c of a set of fields.
+inline Vec3 velocity(const Fields& f, std::size_t c) { return {f[kU][c], f[kV][c], f[kW][c]}; }
+inline void set_velocity(Fields& f, std::size_t c, const Vec3& u) {
+  for (int a = kU; a <= kW; ++a) f[a][c] = u[a - kU];
+}
+
 struct BoundaryCondition {
   BcType type = BcType::farfield;
   // wall: prescribed wall velocity u(x, t); empty means the wall moves with the grid.
@@ -68,16 +80,18 @@ struct Block {
   // Solution q = (p, u, v, w) at the current pseudo-iterate, at t(n) and at t(n-1) (the BDF2
   // term needs the velocity levels; the pressure levels serve the far field, the failure dump
   // and the extrapolated first guess of a step).
-  std::vector<double> p, u, v, w;
-  std::vector<double> p_n, u_n, v_n, w_n, p_nm1, u_nm1, v_nm1, w_nm1;
-  // Work arrays: residual, correction, diagonal, face spectral radii per direction.
-  std::vector<double> rp, ru, rv, rw, dp, du, dv, dw, diag;
+  Fields q, q_n, q_nm1;
+  // Work fields: residual, correction; the scalar diagonal and the face spectral radii per
+  // direction.
+  Fields res, dq;
+  std::vector<double> diag;
   std::array<std::vector<double>, 3> rad;
   // Volume source (when FluidSettings::source is set), per unit volume.
-  std::vector<double> sp, su, sv, sw;
-  // Overset/fortified-solution hooks (Eq. 2.3): sigma (q_f - q) enters residual and diagonal.
+  Fields src;
+  // Overset/fortified-solution hooks (Eq. 2.3): sigma (q_fort - q) enters residual and diagonal.
   // iblank: 1 = computed, 0 = hole, -1 = fringe (set by the overset layer).
-  std::vector<double> sigma, pf, uf, vf, wfort;
+  std::vector<double> sigma;
+  Fields q_fort;
   std::vector<std::int8_t> iblank;
 
   Block() = default;
@@ -109,7 +123,9 @@ struct Block {
   }
   State state(int i, int j, int k) const {
     const std::size_t c = cell(i, j, k);
-    return {p[c], u[c], v[c], w[c]};
+    State s;
+    for (int a = 0; a < kVars; ++a) s[a] = q[a][c];
+    return s;
   }
 };
 

@@ -30,6 +30,10 @@ struct FluidSettings {
   // preconditioner's coarse-grid correction before the LU-SGS sweep (docs/fluid.md,
   // "Coarse-grid correction"); 0: the LU-SGS sweep alone.
   int coarse_levels = 0;
+  // With krylov_dim > 0: the preconditioner's sweep solves the lines normal to the wall of every
+  // block that has a wall (block-tridiagonal, docs/fluid.md "Line-implicit relaxation"), the
+  // point LU-SGS sweep elsewhere; false: the point sweep everywhere.
+  bool line_implicit = false;
   // Start the sub-iterations of a step from the linear extrapolation 2 q(n) - q(n-1) of the
   // computed cells (iblank 1) instead of q(n): the Newton step then only has to correct an
   // O(dt^2) error instead of the O(dt) change of the step.
