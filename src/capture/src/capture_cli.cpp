@@ -15,6 +15,7 @@
 #include "flexfly/capture/synth.hpp"
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::capture {
 namespace {
@@ -181,8 +182,8 @@ void run_fit_command(FitCommandArgs& a) {
   write_fit_outputs(a.output, r);
   fmt::print("frequency {:.5g} Hz, stroke plane {:.4g} deg, amplitude {:.4g} deg, {} gaps "
              "filled\nwrote {}/\n",
-             r.frequency, r.stroke_plane * 180 / std::numbers::pi,
-             r.amplitude * 180 / std::numbers::pi, r.gaps_filled, a.output);
+             r.frequency, r.stroke_plane / kDeg,
+             r.amplitude / kDeg, r.gaps_filled, a.output);
 }
 
 struct ExportArgs {

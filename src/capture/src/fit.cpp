@@ -13,6 +13,7 @@
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::capture {
 namespace {
@@ -306,8 +307,8 @@ FitResult fit_recording(const Tracks3D& tr, const MarkerLayout& layout, const Fi
   fill_tracks(r, tr);
   log::info("capture fit: f = {:.4g} Hz, stroke plane {:.3f} deg, amplitude {:.3f} deg, "
             "deformation rms ({:.3g}, {:.3g}, {:.3g}) m, {} gaps filled",
-            r.frequency, r.stroke_plane * 180 / std::numbers::pi,
-            r.amplitude * 180 / std::numbers::pi, r.deformation.rms.x(), r.deformation.rms.y(),
+            r.frequency, r.stroke_plane / kDeg,
+            r.amplitude / kDeg, r.deformation.rms.x(), r.deformation.rms.y(),
             r.deformation.rms.z(), r.gaps_filled);
   return r;
 }
@@ -320,7 +321,7 @@ nlohmann::json fourier_json(const FourierSeries& s) {
 
 void write_fit_outputs(const std::string& dir, const FitResult& r) {
   std::filesystem::create_directories(dir);
-  const double deg = 180 / std::numbers::pi;
+  const double deg = 1 / kDeg;
   {
     io::CsvWriter w(dir + "/kinematics.csv",
                     {"time_s", "positional_rad", "elevation_rad", "feathering_rad",

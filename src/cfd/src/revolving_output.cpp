@@ -9,10 +9,11 @@
 #include "flexfly/cfd/wing_sections.hpp"
 #include "flexfly/fluid/output.hpp"
 #include "flexfly/overset/hawkmoth.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::cfd {
 namespace {
-constexpr double deg = std::numbers::pi / 180;
+constexpr double deg = kDeg;
 }
 
 std::vector<std::string> forces_columns() {
@@ -90,7 +91,7 @@ void FlowSnapshots::after_step(const RevolvingWingCfd& sim) {
 void FlowSnapshots::write(const RevolvingWingCfd& sim) {
   const double angle = sim.angle(), t = sim.latest().loads.t;
   const std::string folder = (std::filesystem::path(dir_) / "flow").string();
-  const std::string base = fmt::format("flow_{:04.0f}deg", angle * 180 / std::numbers::pi);
+  const std::string base = fmt::format("flow_{:04.0f}deg", angle / kDeg);
   const std::string vtm = fluid::write_vtk(sim.solver(), folder, base);
   flow_pvd_.add(t, "flow/" + std::filesystem::path(vtm).filename().string());
   flow_pvd_.write();

@@ -10,6 +10,7 @@
 #include "flexfly/core/log.hpp"
 #include "flexfly/fluid/forces.hpp"
 #include "flexfly/overset/hawkmoth.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::cfd {
 namespace {
@@ -118,7 +119,7 @@ overset::BackgroundSettings revolving_background(const overset::Block& wing_grid
     // the wake of the earlier positions stays.
     const double swept = std::min(s.end_angle, 2 * std::numbers::pi);
     const double sense = s.rotating_background ? -1 : 1;
-    for (double a = 0; a < swept + 0.1; a += 5 * std::numbers::pi / 180) {
+    for (double a = 0; a < swept + 0.1; a += 5 * kDeg) {
       overset::Block p = wing_grid;
       const Mat3 turn = rot_z(sense * std::min(a, swept));
       for (Vec3& x : p.x) x = pivot + turn * (x - pivot);
@@ -151,7 +152,7 @@ RevolvingWingCfd::RevolvingWingCfd(const model::Planform& wing, const model::Rev
   history_.push_back(sample(0, 0.0));
   log::info("cfd: revolving wing, Re = {:.0f}, AoA {:.1f} deg; wing grid {} cells, background {} cells ({}); "
             "dt = {} c_m/U_ref, up to {} sub-iterations per step",
-            scales_.reynolds(), kin_.aoa * 180 / std::numbers::pi, solver().block(wing_block_).interior_cells(),
+            scales_.reynolds(), kin_.aoa / kDeg, solver().block(wing_block_).interior_cells(),
             solver().block(background_block_).interior_cells(),
             s_.rotating_background
                 ? (s_.swept_core ? "turning with the wing, core holding the swept region" : "turning with the wing")
@@ -208,7 +209,7 @@ void RevolvingWingCfd::step() {
   ++steps_;
   history_.push_back(sample(rep.subiterations, rep.residual));
   log::debug("cfd step {}: angle {:.2f} deg, {} sub-iterations, residual {:.3e} -> {:.3e}, C_v {:.3f}, C_h {:.3f}",
-             rep.step, angle() * 180 / std::numbers::pi, rep.subiterations, rep.residual0, rep.residual,
+             rep.step, angle() / kDeg, rep.subiterations, rep.residual0, rep.residual,
              latest().loads.cv, latest().loads.ch);
 }
 

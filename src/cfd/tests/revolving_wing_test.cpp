@@ -6,6 +6,7 @@
 #include "flexfly/core/error.hpp"
 #include "flexfly/model/planform_builders.hpp"
 #include "flexfly/overset/hawkmoth.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace {
 using namespace flexfly;
@@ -45,7 +46,7 @@ TEST(RevolvingCfd, SweptCoreHoldsTheWingsEarlierOrLaterPositions) {
   s.grid = cfd::revolving_grid_level("coarse");
   overset::Block wb = overset::WingGridGenerator(wing, s.grid.wing).generate();
   const Vec3 pivot = Vec3::Zero();
-  overset::transform(wb, overset::revolving_wing_rotation(40 * std::numbers::pi / 180, 0), pivot);
+  overset::transform(wb, overset::revolving_wing_rotation(40 * kDeg, 0), pivot);
   s.end_angle = std::numbers::pi / 2;  // a quarter turn: the wing (along +x at angle 0) goes to +y
   const auto own = cfd::revolving_background(wb, pivot, s, c, R);
   s.swept_core = true;

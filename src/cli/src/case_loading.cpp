@@ -7,6 +7,7 @@
 
 #include "case_model.hpp"
 #include "case_schema.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::cli {
 
@@ -40,7 +41,7 @@ DerivedQuantities derived_quantities(const io::Case& c) {
     d.k = std::numbers::pi * w.frequency * c_m / d.U_ref;
   } else {
     const double f = c.real("flapping.frequency");
-    d.U_ref = 2 * c.real("flapping.amplitude") * std::numbers::pi / 180 * R * f;
+    d.U_ref = 2 * c.real("flapping.amplitude") * kDeg * R * f;
     d.k = std::numbers::pi * f * c_m / d.U_ref;
   }
   d.Re = d.U_ref * c_m / nu;

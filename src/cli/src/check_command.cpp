@@ -12,6 +12,7 @@
 #include "case_model.hpp"
 #include "case_schema.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::cli {
 namespace {
@@ -34,7 +35,7 @@ void write_kinematics_csv(const std::string& path, const model::Kinematics& k, d
     const Pose p = k.pose(t);
     const model::StrokeAngles a = k.angles(t);
     const Vec3 span = p.rotation.col(0);
-    constexpr double r2d = 180 / std::numbers::pi;
+    constexpr double r2d = 1 / kDeg;
     w.row({t, k.revolution_angle(t) * r2d, a.phi.q * r2d, a.theta.q * r2d, a.alpha.q * r2d,
            p.omega.x(), p.omega.y(), p.omega.z(), p.alpha.x(), p.alpha.y(), p.alpha.z(), span.x(),
            span.y(), span.z()});

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly {
 
@@ -32,7 +33,7 @@ double time_at_angle(const std::vector<ForceSample>& s, double a) {
 }
 
 void check_window(const std::vector<ForceSample>& s, double from, double to) {
-  constexpr double deg = 180 / std::numbers::pi;
+  constexpr double deg = 1 / kDeg;
   if (!(to > from)) throw InputError("phase average: window end must exceed its start");
   if (s.size() < 2 || !(s.front().revolution_angle <= from) || !(s.back().revolution_angle >= to))
     throw InputError(fmt::format(

@@ -14,6 +14,7 @@
 #include "flexfly/model/fourier_outline.hpp"
 #include "flexfly/model/planform_builders.hpp"
 #include "flexfly/coupling/wingbeat.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::coupling {
 
@@ -111,8 +112,8 @@ BeatKinematics trimmed_baseline(const FreeFlightParams& P, const FlightSetup& S,
     baseline.frequency += o(3);
   }
   log::info("free flight: baseline f = {:.3f} Hz, stroke plane {:.2f} deg, positional offset "
-            "{:.2f} deg", baseline.frequency, baseline.stroke_plane * 180 / std::numbers::pi,
-            baseline.positional_offset * 180 / std::numbers::pi);
+            "{:.2f} deg", baseline.frequency, baseline.stroke_plane / kDeg,
+            baseline.positional_offset / kDeg);
   return baseline;
 }
 
@@ -181,7 +182,7 @@ beam::Loads FreeFlight::wing_loads(double t_local, Vec3& aero_force, Vec3& aero_
   const Vec3 c = beam::centre_of_mass(S_.body.model, s);
   const beam::RigidMotion rm = beam::rigid_motion(S_.body.model, s, previous_);
   log::debug("free flight step {}: t {:.5f} s, pitch {:.2f} deg, omega ({:.2f}, {:.2f}, {:.2f}) rad/s, alpha_y {:.1f}",
-             s.step + 1, s.time + h_, beam::thoracic_angle(S_.body, s) * 180 / std::numbers::pi, rm.omega.x(),
+             s.step + 1, s.time + h_, beam::thoracic_angle(S_.body, s) / kDeg, rm.omega.x(),
              rm.omega.y(), rm.omega.z(), rm.alpha.y());
   aero_force = Vec3::Zero();
   aero_moment = Vec3::Zero();
@@ -258,7 +259,7 @@ void FreeFlight::end_wingbeat() {
                             baseline_.positional_offset + d.positional_angle + o(0),
                             baseline_.feathering_offset + d.feathering_angle + o(1)};
   log::debug("wingbeat {}: mean pitch {:.2f} deg, CoM ({:.4f}, {:.4f}) m, next f {:.3f} Hz", beat_ - 1,
-             a.pitch * 180 / std::numbers::pi, a.com.x(), a.com.z(), current_.frequency);
+             a.pitch / kDeg, a.com.x(), a.com.z(), current_.frequency);
 }
 
 FreeFlightResult run_free_flight(const FreeFlightParams& params, const model::Planform& planform,

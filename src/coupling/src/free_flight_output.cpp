@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <numbers>
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::coupling {
 
@@ -15,8 +16,8 @@ StepsCsv::StepsCsv(const std::string& path)
 void StepsCsv::after_step(const FreeFlight& sim) {
   const StepRecord& sr = sim.latest();
   const Vec3& fa = sr.aero_force;
-  csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.thoracic_angle * 180 / std::numbers::pi,
-            sr.abdominal_angle * 180 / std::numbers::pi, fa.x(), fa.y(), fa.z()});
+  csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.thoracic_angle / kDeg,
+            sr.abdominal_angle / kDeg, fa.x(), fa.y(), fa.z()});
 }
 
 WingbeatsCsv::WingbeatsCsv(const std::string& path)

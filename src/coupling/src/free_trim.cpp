@@ -8,6 +8,7 @@
 #include "flexfly/coupling/free_flight.hpp"
 #include "flexfly/coupling/pitch_stability.hpp"
 #include "flexfly/coupling/wingbeat.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::coupling::detail {
 
@@ -35,7 +36,7 @@ Eigen::Vector4d free_trim_offsets(const FreeFlightParams& P, const model::Planfo
     for (int b = 0; b < nb; ++b) {
       const Eigen::Matrix<double, 6, 1> mean = sd.Mbar * x + sd.Nbar * d;
       x = sd.Phi * x + sd.Gam * d;
-      for (int k = 0; k < 3; ++k) H(3 * b + k, j) = mean(k) * (k < 2 ? 1e3 : 180 / std::numbers::pi);
+      for (int k = 0; k < 3; ++k) H(3 * b + k, j) = mean(k) * (k < 2 ? 1e3 : 1 / kDeg);
     }
   }
   // Controls that cancel a disturbance: positional offset (pitch), stroke plane (X), frequency (Z).
@@ -56,7 +57,7 @@ Eigen::Vector4d free_trim_offsets(const FreeFlightParams& P, const model::Planfo
       const WingbeatRecord& w = r.beats[P.tethered_wingbeats + b];
       y(3 * b) = (w.mean_com.x() - r.com0.x()) * 1e3;
       y(3 * b + 1) = (w.mean_com.z() - r.com0.z()) * 1e3;
-      y(3 * b + 2) = (w.mean_thoracic_angle - r.thoracic0) * 180 / std::numbers::pi;
+      y(3 * b + 2) = (w.mean_thoracic_angle - r.thoracic0) / kDeg;
     }
     const Eigen::Matrix<double, 6, 1> fit = H.colPivHouseholderQr().solve(y);
     const Eigen::Vector3d c = Bc.fullPivLu().solve(-fit.tail<3>());
@@ -66,7 +67,7 @@ Eigen::Vector4d free_trim_offsets(const FreeFlightParams& P, const model::Planfo
     offsets(3) += c(2);
     log::info("free trim {}: disturbance ({:.3f}, {:.3f}) m/s^2, {:.2f} rad/s^2; offsets "
               "positional {:.3f} deg, stroke plane {:.3f} deg, frequency {:.3f} Hz", it,
-              fit(3), fit(4), fit(5), offsets(0) * 180 / std::numbers::pi, offsets(2) * 180 / std::numbers::pi, offsets(3));
+              fit(3), fit(4), fit(5), offsets(0) / kDeg, offsets(2) / kDeg, offsets(3));
   }
   return offsets;
 }

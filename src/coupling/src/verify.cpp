@@ -7,6 +7,7 @@
 
 #include "flexfly/coupling/free_flight.hpp"
 #include "flexfly/coupling/pitch_stability.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly {
 
@@ -35,7 +36,7 @@ std::string describe(const coupling::FreeFlightParams& p, const model::Planform&
     const Summary b = summarise(coupling::run_free_flight(p, wing));
     return fmt::format("largest pitch deviation {:.2f} deg, last wingbeat's mean pitch {:.2f} "
                        "deg, largest CoM excursion {:.3f} body lengths",
-                       b.pitch_dev * 180 / std::numbers::pi, b.last_pitch * 180 / std::numbers::pi, b.com_dev);
+                       b.pitch_dev / kDeg, b.last_pitch / kDeg, b.com_dev);
   } catch (const std::exception& e) {
     return std::string("the run stopped: ") + e.what();
   }
@@ -79,7 +80,7 @@ std::vector<CheckResult> verify_coupling(const SuiteOptions& options) {
   q.wingbeats = 5;
   const auto r0 = coupling::run_free_flight(q, wing);
   q.open_loop_changes.assign(5, Eigen::Vector4d::Zero());
-  const double pulse = 0.5 * std::numbers::pi / 180;
+  const double pulse = 0.5 * kDeg;
   q.open_loop_changes[1](0) = pulse;
   const auto r1 = coupling::run_free_flight(q, wing);
   Eigen::Matrix<double, 6, 1> x = sm.Gam.col(0) * pulse;  // state after the pulsed beat 1
@@ -87,15 +88,15 @@ std::vector<CheckResult> verify_coupling(const SuiteOptions& options) {
   const double linear = (sm.Mbar * x)(2);                  // mean pitch over beat 4
   const double nonlinear = r1.beats[4].mean_thoracic_angle - r0.beats[4].mean_thoracic_angle;
   const std::string lsrc = "sampled-data analysis of the linearised hover (pitch_stability.hpp)";
-  return {check_max("coupling.free_flight.pd.pitch_deviation_deg", a.pitch_dev * 180 / std::numbers::pi, 2.0,
+  return {check_max("coupling.free_flight.pd.pitch_deviation_deg", a.pitch_dev / kDeg, 2.0,
                     src, note),
           check_max("coupling.free_flight.pd.com_excursion_body_lengths", a.com_dev, 0.2, src,
                     note),
           check_max("coupling.free_flight.linear.closed_loop_spectral_radius", rho, 1.0, lsrc,
                     fmt::format("default gains, once per wingbeat; open loop (no control) {:.3f}",
                                 rho_open)),
-          check_rel("coupling.free_flight.linear.pulse_response_pitch_deg", linear * 180 / std::numbers::pi,
-                    nonlinear * 180 / std::numbers::pi, 0.1, lsrc,
+          check_rel("coupling.free_flight.linear.pulse_response_pitch_deg", linear / kDeg,
+                    nonlinear / kDeg, 0.1, lsrc,
                     "value: linear model; reference: nonlinear free flight (difference of two "
                     "open-loop runs); mean pitch in the 3rd wingbeat after a 0.5 deg "
                     "positional-offset pulse")};

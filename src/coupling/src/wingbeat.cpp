@@ -9,6 +9,7 @@
 #include "flexfly/beam/measures.hpp"
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::coupling::detail {
 
@@ -125,8 +126,8 @@ BeatKinematics trim(const FreeFlightParams& P, BeatKinematics k, const FlightSet
   for (int it = 0; it < 12; ++it) {
     const Eigen::Vector3d r = residual(k);
     log::debug("trim iteration {}: f {:.4f} Hz, beta {:.3f} deg, phi0 {:.3f} deg, residual "
-               "{:.2e} {:.2e} {:.2e}", it, k.frequency, k.stroke_plane * 180 / std::numbers::pi,
-               k.positional_offset * 180 / std::numbers::pi, r(0), r(1), r(2));
+               "{:.2e} {:.2e} {:.2e}", it, k.frequency, k.stroke_plane / kDeg,
+               k.positional_offset / kDeg, r(0), r(1), r(2));
     if (r.norm() < 1e-9) break;
     Eigen::Matrix3d J;
     const double d[3] = {1e-3 * k.frequency, 1e-4, 1e-4};

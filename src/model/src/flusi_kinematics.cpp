@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::model {
 namespace {
@@ -136,10 +137,10 @@ FlusiKinematics parse_flusi_kinematics(const std::string& text, const std::strin
   if (e.empty())
     throw InputError(input_message(source, 0, "[kinematics]", "a [kinematics] section with keys",
                                    "none"));
-  double scale = std::numbers::pi / 180;  // FLUSI's example files are in degrees
+  double scale = kDeg;  // FLUSI's example files are in degrees
   if (auto it = e.find("units"); it != e.end()) {
     const std::string u = it->second.value;
-    if (u == "degree" || u == "degrees" || u == "deg") scale = std::numbers::pi / 180;
+    if (u == "degree" || u == "degrees" || u == "deg") scale = kDeg;
     else if (u == "radian" || u == "radians" || u == "rad") scale = 1;
     else throw InputError(input_message(source, it->second.line, "kinematics.units",
                                         "degree or radian", u));

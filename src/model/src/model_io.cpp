@@ -7,6 +7,7 @@
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::model {
 
@@ -34,7 +35,7 @@ TabulatedParams read_tabulated_angles(const std::string& path, double frequency,
   auto angle = [&](const std::string& name, bool required) {
     if (t.has(name + "_deg")) {
       std::vector<double> v = t.values(name + "_deg");
-      for (double& a : v) a *= std::numbers::pi / 180;
+      for (double& a : v) a *= kDeg;
       return v;
     }
     if (t.has(name + "_rad")) return t.values(name + "_rad");

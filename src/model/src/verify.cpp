@@ -14,6 +14,7 @@
 #include "flexfly/model/wing_mesh.hpp"
 #include "flexfly/io/vtk.hpp"
 #include "flexfly/model/model_io.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::model {
 namespace {
@@ -115,7 +116,7 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
   const RevolvingParams rp = chapter2_revolving();
   const auto rev = make_kinematics(rp);
   out.push_back(check_abs("model.kinematics.revolving.sweep_at_taccel_deg",
-                          rev->revolution_angle(rp.t_accel) * 180 / std::numbers::pi, 21.7, 0.05,
+                          rev->revolution_angle(rp.t_accel) / kDeg, 21.7, 0.05,
                           "thesis 2.2.1, Eq. 2.1: the wing has swept 21.7 deg at T_accel",
                           fmt::format("T_accel = {:.6g} s = 1.64 c_m/U_ref", rp.t_accel)));
   const int ns = full ? 200 : 20;
@@ -131,7 +132,7 @@ void kinematics_checks(std::vector<CheckResult>& out, bool full) {
                           "h = 1e-5 T_accel"));
 
   // Flapping: a multi-harmonic stroke with all three angles.
-  FlappingParams fp = harmonic_flapping(26.0, 1.71, 24 * std::numbers::pi / 180, std::numbers::pi / 2, -50 * std::numbers::pi / 180);
+  FlappingParams fp = harmonic_flapping(26.0, 1.71, 24 * kDeg, std::numbers::pi / 2, -50 * kDeg);
   fp.phi.a.push_back(0.05);
   fp.phi.b.push_back(-0.03);
   fp.theta = FourierSeries{0.04, {0.05, 0.02, 0.01}, {-0.03, 0.015, 0.0}};

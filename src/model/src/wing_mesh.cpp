@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::model {
 namespace {
@@ -348,8 +349,8 @@ MeshQuality mesh_quality(const WingMesh& m) {
     auto angle = [](double opp, double u, double v) {
       return std::acos(std::clamp((u * u + v * v - opp * opp) / (2 * u * v), -1.0, 1.0));
     };
-    q.min_angle_deg = std::min({q.min_angle_deg, angle(la, lb, lc) * 180 / std::numbers::pi,
-                                angle(lb, la, lc) * 180 / std::numbers::pi, angle(lc, la, lb) * 180 / std::numbers::pi});
+    q.min_angle_deg = std::min({q.min_angle_deg, angle(la, lb, lc) / kDeg,
+                                angle(lb, la, lc) / kDeg, angle(lc, la, lb) / kDeg});
   }
   return q;
 }

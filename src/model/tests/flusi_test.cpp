@@ -5,6 +5,7 @@
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/model/flusi_kinematics.hpp"
+#include "flexfly/core/units.hpp"
 
 using namespace flexfly;
 using namespace flexfly::model;
@@ -34,7 +35,7 @@ bi_theta=0;
 
 TEST(Flusi, ParsesFourierFileInDegrees) {
   const FlusiKinematics k = parse_flusi_kinematics(kFile, "test.ini");
-  const double d = std::numbers::pi / 180;
+  const double d = kDeg;
   EXPECT_NEAR(k.phi.a0, 10 * d, 1e-15);
   ASSERT_EQ(k.phi.a.size(), 2u);
   EXPECT_NEAR(k.phi.b[1], -2 * d, 1e-15);  // value continued on the next line

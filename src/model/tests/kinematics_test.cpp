@@ -6,6 +6,7 @@
 #include "flexfly/core/error.hpp"
 #include "flexfly/model/derivative_check.hpp"
 #include "flexfly/model/kinematics.hpp"
+#include "flexfly/core/units.hpp"
 
 using namespace flexfly;
 using namespace flexfly::model;
@@ -14,7 +15,7 @@ TEST(Revolving, SweepAndRateAtTAccel) {
   RevolvingParams p;
   p.t_accel = 1.64 * 0.0183 / (104.41 * 0.0505);
   const auto k = make_kinematics(p);
-  EXPECT_NEAR(k->revolution_angle(p.t_accel) * 180 / std::numbers::pi, 21.7, 0.05);
+  EXPECT_NEAR(k->revolution_angle(p.t_accel) / kDeg, 21.7, 0.05);
   EXPECT_NEAR(k->revolution_angle(p.t_accel), 2 * p.omega * p.t_accel / std::numbers::pi, 1e-14);
   EXPECT_NEAR(k->pose(p.t_accel).omega.z(), p.omega, 1e-12);
   EXPECT_NEAR(k->pose(0.5 * p.t_accel).omega.z(), p.omega * std::sin(std::numbers::pi / 4), 1e-12);

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "flexfly/overset/trilinear.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::overset {
 namespace {
@@ -18,7 +19,7 @@ double face_skewness(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3&
   for (int a = 0; a < 4; ++a) {
     const Vec3 u = *q[(a + 1) % 4] - *q[a], v = *q[(a + 3) % 4] - *q[a];
     const double c = u.dot(v) / std::max(u.norm() * v.norm(), 1e-300);
-    const double t = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / std::numbers::pi;
+    const double t = std::acos(std::clamp(c, -1.0, 1.0)) / kDeg;
     tmin = std::min(tmin, t);
     tmax = std::max(tmax, t);
   }

@@ -8,6 +8,7 @@
 
 #include "flexfly/model/planform_builders.hpp"
 #include "flexfly/quasisteady/simulate.hpp"
+#include "flexfly/core/units.hpp"
 
 using namespace flexfly;
 using namespace flexfly::quasisteady;
@@ -22,7 +23,7 @@ int main() {
     const BladeElementModel be(p, qp);
     for (double deg : {10.0, 20.0, 40.0, 60.0}) {
       model::RevolvingParams rp;
-      rp.aoa = deg * std::numbers::pi / 180;
+      rp.aoa = deg * kDeg;
       const auto k = model::make_kinematics(rp);
       const TimeSeries ts = simulate(*k, be, time_grid(0, k->end_time(), 20000), {rp.omega});
       const PhaseAverage u = phase_average(ts, 0, std::numbers::pi), s = phase_average(ts, 4 * std::numbers::pi, 6 * std::numbers::pi);

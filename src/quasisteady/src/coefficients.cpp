@@ -4,12 +4,13 @@
 #include <numbers>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::quasisteady {
 
 Coefficients translational_coefficients(CoefficientFit fit, double aoa) {
   if (fit == CoefficientFit::dickinson1999) {
-    const double a = aoa * 180 / std::numbers::pi, d = std::numbers::pi / 180;
+    const double a = aoa / kDeg, d = kDeg;
     return {0.225 + 1.58 * std::sin((2.13 * a - 7.20) * d),
             1.92 - 1.55 * std::cos((2.04 * a - 9.82) * d)};
   }

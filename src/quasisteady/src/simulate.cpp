@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::quasisteady {
 
@@ -19,7 +20,7 @@ std::vector<std::string> csv_columns() {
 
 std::vector<double> csv_row(const ForceSample& s) {
   return {s.t,
-          s.revolution_angle * 180 / std::numbers::pi,
+          s.revolution_angle / kDeg,
           s.force.x(), s.force.y(), s.force.z(),
           s.torque_base.x(), s.torque_base.y(), s.torque_base.z(),
           s.vertical_force, s.axis_torque, s.power_aero, s.power_inertial, s.cv, s.ch,

@@ -10,6 +10,7 @@
 #include "flexfly/model/kinematics.hpp"
 #include "flexfly/model/planform_builders.hpp"
 #include "flexfly/quasisteady/simulate.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::quasisteady {
 namespace {
@@ -48,7 +49,7 @@ void steady_checks(std::vector<CheckResult>& out, bool full) {
     for (double deg : {10.0, 20.0, 40.0, 60.0}) {
       model::RevolvingParams rp;
       rp.t_accel = 1.64 * 0.0183 / (rp.omega * 0.0505);
-      rp.aoa = deg * std::numbers::pi / 180;
+      rp.aoa = deg * kDeg;
       const auto k = model::make_kinematics(rp);
       CoefficientReference ref;
       ref.omega = rp.omega;
@@ -131,7 +132,7 @@ void term_checks(std::vector<CheckResult>& out) {
 //   Q   = 1/2 rho C_D(alpha) S3 phi' |phi'|        (added mass off),
 // the lift reversing with the stroke because the wing does not flip.
 void flapping_checks(std::vector<CheckResult>& out) {
-  const double R = 0.05, c = 0.015, rho = 1.225, alpha = 50 * std::numbers::pi / 180;
+  const double R = 0.05, c = 0.015, rho = 1.225, alpha = 50 * kDeg;
   const model::Planform rect = rectangle(R, c);
   model::FlappingParams fp = model::harmonic_flapping(26.0, 1.71, 0.0, alpha, 0.0);
   const auto k = model::make_kinematics(fp);
@@ -168,7 +169,7 @@ void power_checks(std::vector<CheckResult>& out) {
   const model::Planform wing = hawkmoth(0.0488, 0.0186);
   const WingInertia wi = plate_inertia_for_mass(wing, 35e-6);
   model::FlappingParams fp =
-      model::harmonic_flapping(26.0, 1.71, 24 * std::numbers::pi / 180, std::numbers::pi / 2, -50 * std::numbers::pi / 180);
+      model::harmonic_flapping(26.0, 1.71, 24 * kDeg, std::numbers::pi / 2, -50 * kDeg);
   fp.theta = model::FourierSeries{0.0, {0.1}, {0.05}};
   const auto k = model::make_kinematics(fp);
   const double T = 1 / fp.frequency, h = 1e-6 * T;

@@ -5,6 +5,7 @@
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/quasisteady/coefficients.hpp"
+#include "flexfly/core/units.hpp"
 
 using namespace flexfly;
 using namespace flexfly::quasisteady;
@@ -21,10 +22,10 @@ TEST(Coefficients, BermanWangHawkmoth) {
 TEST(Coefficients, DickinsonPeakNearFortyFiveDegrees) {
   // C_L peaks where 2.13 a - 7.2 = 90 deg, i.e. a = 45.6 deg, at 0.225 + 1.58.
   const Coefficients c =
-      translational_coefficients(CoefficientFit::dickinson1999, (97.2 / 2.13) * std::numbers::pi / 180);
+      translational_coefficients(CoefficientFit::dickinson1999, (97.2 / 2.13) * kDeg);
   EXPECT_NEAR(c.lift, 1.805, 1e-12);
   EXPECT_NEAR(translational_coefficients(CoefficientFit::dickinson1999, 0).drag,
-              1.92 - 1.55 * std::cos(-9.82 * std::numbers::pi / 180), 1e-15);
+              1.92 - 1.55 * std::cos(-9.82 * kDeg), 1e-15);
 }
 
 TEST(Coefficients, NamesRoundTrip) {

@@ -22,6 +22,7 @@
 #include "flexfly/beam/pd_controller.hpp"
 #include "flexfly/model/kinematics.hpp"
 #include "flexfly/quasisteady/blade_element.hpp"
+#include "flexfly/core/units.hpp"
 
 namespace flexfly::coupling {
 
@@ -29,8 +30,8 @@ struct FreeFlightParams {
   beam::HawkmothBodyParams body;
   // Baseline wing kinematics of the right wing (the left is its mirror image); `hinge` and
   // `side` are ignored: the wing bases are the body's wing-base nodes.
-  model::FlappingParams kinematics = model::harmonic_flapping(26.0, 1.71, 24.0 * std::numbers::pi / 180,
-                                                              std::numbers::pi / 2, -50.0 * std::numbers::pi / 180);
+  model::FlappingParams kinematics = model::harmonic_flapping(26.0, 1.71, 24.0 * kDeg,
+                                                              std::numbers::pi / 2, -50.0 * kDeg);
   quasisteady::QuasiSteadyParams aero;
   double wing_mass = 35e-6;               // kg per wing (Table 4.1)
   int steps_per_wingbeat = 100;           // >= 8
