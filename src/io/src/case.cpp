@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <toml++/toml.h>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/io/input_file.hpp"
 #include "flexfly/io/text.hpp"
 
 namespace flexfly::io {
@@ -220,11 +219,7 @@ Case load_case(const Schema& schema, const std::string& file, const std::string&
   if (source.empty() && !file.empty()) {
     if (!std::filesystem::exists(file))
       throw InputError(fmt::format("{}: case file not found", file));
-    std::ifstream in(file);
-    if (!in) throw InputError(fmt::format("{}: cannot read the case file", file));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    source = ss.str();
+    source = read_input_file(file, kMaxCaseFileBytes, "a case file (a regular TOML file)");
     c.dir_ = std::filesystem::path(file).parent_path().string();
   }
   for (const auto& spec : schema.keys()) {

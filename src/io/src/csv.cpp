@@ -5,18 +5,33 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/core/log.hpp"
+#include "flexfly/io/input_file.hpp"
 #include "flexfly/io/text.hpp"
 
 namespace flexfly::io {
 
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
     : path_(path), width_(columns.size()), out_(path) {
-  if (!out_) throw InputError(fmt::format("{}: cannot open for writing", path));
-  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-  out_ << '\n';
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  out_.write(header + "\n");
+  out_.flush();
 }
+
+CsvWriter::~CsvWriter() {
+  if (!out_.is_open()) return;
+  try {
+    out_.commit();
+  } catch (const std::exception& e) {
+    log::warn("{}", e.what());  // the part is removed; the error that unwound the run stands
+  }
+}
+
+void CsvWriter::close() { out_.commit(); }
 
 void CsvWriter::row(const std::vector<double>& values) {
   if (values.size() != width_)
@@ -27,7 +42,7 @@ void CsvWriter::row(const std::vector<double>& values) {
     if (i) line += ',';
     line += std::isfinite(values[i]) ? fmt::format("{:.17g}", values[i]) : "NaN";
   }
-  out_ << line << '\n';
+  out_.write(line + '\n');
   out_.flush();
 }
 
@@ -45,6 +60,19 @@ bool CsvTable::has(const std::string& name) const {
   return false;
 }
 
+std::vector<double> CsvTable::finite_values(const std::string& name) const {
+  const std::size_t c = column(name);
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!std::isfinite(rows[i][c]))
+      throw InputError(fmt::format("{}:{}: column '{}': expected a number, found a missing value", path,
+                                   lines[i], name));
+    v.push_back(rows[i][c]);
+  }
+  return v;
+}
+
 std::vector<double> CsvTable::values(const std::string& name) const {
   const std::size_t c = column(name);
   std::vector<double> v;
@@ -54,8 +82,7 @@ std::vector<double> CsvTable::values(const std::string& name) const {
 }
 
 CsvTable read_csv(const std::string& path, bool header) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open (missing file?)", path));
+  std::istringstream in(read_input_file(path));
   CsvTable t;
   t.path = path;
   std::string line;
@@ -87,12 +114,13 @@ CsvTable read_csv(const std::string& path, bool header) {
       }
       double v = 0;
       const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
-      if (r.ec != std::errc() || r.ptr != c.data() + c.size())
-        throw InputError(fmt::format("{}:{}: column '{}': expected a number, found '{}'", path,
-                                     lineno, t.columns[i], c));
+      if (r.ec != std::errc() || r.ptr != c.data() + c.size() || !std::isfinite(v))
+        throw InputError(fmt::format("{}:{}:{}: column '{}': expected a finite number, found '{}'", path,
+                                     lineno, i + 1, t.columns[i], c));
       row[i] = v;
     }
     t.rows.push_back(std::move(row));
+    t.lines.push_back(lineno);
   }
   if (!have_header) throw InputError(fmt::format("{}: empty file, expected a header line", path));
   return t;

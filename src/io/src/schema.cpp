@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "flexfly/io/case.hpp"
@@ -28,7 +29,7 @@ std::string KeySpec::range_text() const {
     return s;
   }
   if (std::isinf(min) && std::isinf(max)) return "";
-  const auto num = [](double v) { return std::isinf(v) ? std::string("inf") : fmt::format("{:g}", v); };
+  const auto num = [](double v) { return std::isinf(v) ? std::string("inf") : fmt::format("{:.10g}", v); };
   return fmt::format("{}{}, {}{}", min_exclusive ? "(" : "[", std::isinf(min) ? "-inf" : num(min),
                      num(max), max_exclusive || std::isinf(max) ? ")" : "]");
 }
@@ -62,7 +63,10 @@ KeySpec& Schema::real(const std::string& key, double def, const std::string& uni
 }
 KeySpec& Schema::integer(const std::string& key, long def, const std::string& unit,
                          const std::string& doc) {
-  return add(make_spec(key, KeyType::integer, toml_literal(def), unit, doc));
+  // Within int's range unless a narrower one is given: the value is used as an int and must
+  // never be truncated.
+  return add(make_spec(key, KeyType::integer, toml_literal(def), unit, doc))
+      .range(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
 }
 KeySpec& Schema::boolean(const std::string& key, bool def, const std::string& doc) {
   return add(make_spec(key, KeyType::boolean, toml_literal(def), "-", doc));

@@ -3,21 +3,15 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/io/output_file.hpp"
 
 namespace flexfly::io {
 namespace {
 
-std::ofstream open(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", path));
-  return out;
-}
-
 // Finite values only: ParaView rejects "nan" in ASCII arrays.
-void write_values(std::ofstream& out, const std::vector<double>& v, int per_line) {
+void write_values(OutputFile& out, const std::vector<double>& v, int per_line) {
   std::string line;
   for (std::size_t i = 0; i < v.size(); ++i) {
     line += fmt::format("{:.9g}", std::isfinite(v[i]) ? v[i] : 0.0);
@@ -30,7 +24,7 @@ void write_values(std::ofstream& out, const std::vector<double>& v, int per_line
   out << line;
 }
 
-void write_arrays(std::ofstream& out, const char* tag, const std::vector<DataArray>& arrays,
+void write_arrays(OutputFile& out, const char* tag, const std::vector<DataArray>& arrays,
                   std::size_t count, const std::string& path) {
   out << "<" << tag << ">\n";
   for (const auto& a : arrays) {
@@ -46,7 +40,7 @@ void write_arrays(std::ofstream& out, const char* tag, const std::vector<DataArr
   out << "</" << tag << ">\n";
 }
 
-void write_points(std::ofstream& out, const std::vector<Vec3>& points) {
+void write_points(OutputFile& out, const std::vector<Vec3>& points) {
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   std::vector<double> flat;
   flat.reserve(3 * points.size());
@@ -56,7 +50,7 @@ void write_points(std::ofstream& out, const std::vector<Vec3>& points) {
 }
 
 template <std::size_t N>
-void write_cells(std::ofstream& out, const char* tag, const std::vector<std::array<int, N>>& c,
+void write_cells(OutputFile& out, const char* tag, const std::vector<std::array<int, N>>& c,
                  std::size_t npoints, const std::string& path) {
   out << "<" << tag << ">\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (const auto& cell : c) {
@@ -74,7 +68,7 @@ void write_cells(std::ofstream& out, const char* tag, const std::vector<std::arr
 }  // namespace
 
 void write_vtp(const std::string& path, const SurfaceMesh& m) {
-  auto out = open(path);
+  OutputFile out(path);
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n<PolyData>\n";
   out << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" "
@@ -86,6 +80,7 @@ void write_vtp(const std::string& path, const SurfaceMesh& m) {
   if (!m.lines.empty()) write_cells(out, "Lines", m.lines, m.points.size(), path);
   if (!m.triangles.empty()) write_cells(out, "Polys", m.triangles, m.points.size(), path);
   out << "</Piece>\n</PolyData>\n</VTKFile>\n";
+  out.commit();
 }
 
 void write_vts(const std::string& path, const StructuredGrid& g) {
@@ -95,7 +90,7 @@ void write_vts(const std::string& path, const StructuredGrid& g) {
                                  g.nk, g.points.size()));
   const std::size_t nc = static_cast<std::size_t>(std::max(g.ni - 1, 1)) *
                          std::max(g.nj - 1, 1) * std::max(g.nk - 1, 1);
-  auto out = open(path);
+  OutputFile out(path);
   const std::string extent = fmt::format("0 {} 0 {} 0 {}", g.ni - 1, g.nj - 1, g.nk - 1);
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"StructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n";
@@ -105,17 +100,19 @@ void write_vts(const std::string& path, const StructuredGrid& g) {
   write_arrays(out, "CellData", g.cell_data, nc, path);
   write_points(out, g.points);
   out << "</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+  out.commit();
 }
 
 void write_vtm(const std::string& path,
                const std::vector<std::pair<std::string, std::string>>& blocks) {
-  auto out = open(path);
+  OutputFile out(path);
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\">\n<vtkMultiBlockDataSet>\n";
   for (std::size_t i = 0; i < blocks.size(); ++i)
     out << fmt::format("<DataSet index=\"{}\" name=\"{}\" file=\"{}\"/>\n", i, blocks[i].first,
                        blocks[i].second);
   out << "</vtkMultiBlockDataSet>\n</VTKFile>\n";
+  out.commit();
 }
 
 PvdWriter::PvdWriter(std::string path) : path_(std::move(path)) {}
@@ -123,11 +120,11 @@ PvdWriter::PvdWriter(std::string path) : path_(std::move(path)) {}
 void PvdWriter::add(double time, const std::string& file) { entries_.emplace_back(time, file); }
 
 void PvdWriter::write() const {
-  auto out = open(path_);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";
+  std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";
   for (const auto& [t, f] : entries_)
-    out << fmt::format("<DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);
-  out << "</Collection>\n</VTKFile>\n";
+    out += fmt::format("<DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);
+  out += "</Collection>\n</VTKFile>\n";
+  write_file_atomically(path_, out);
 }
 
 }  // namespace flexfly::io

@@ -125,7 +125,10 @@ TEST(CaseBadInput, ChoiceMisspelt) {
 TEST(CaseBadInput, IntegerExpected) {
   const auto m = error_of("steps = 2.5\n");
   EXPECT_TRUE(has(m, "expected an integer")) << m;
-  EXPECT_TRUE(has(error_of("steps = 0\n"), "[1, inf)"));
+  EXPECT_TRUE(has(error_of("steps = 0\n"), "[1, 2147483647]"));
+  // Beyond int: refused, never truncated (4294967297 would wrap to 1).
+  const auto big = error_of("steps = 4294967297\n");
+  EXPECT_TRUE(has(big, "found 4294967297")) << big;
 }
 
 TEST(CaseBadInput, ArrayOfWrongElements) {

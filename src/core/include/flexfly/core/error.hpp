@@ -18,6 +18,13 @@ public:
   explicit SolverError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// An output file that cannot be written whole: a full disk, a read-only or missing folder. The
+// message names the file and the system's reason.
+class OutputError : public std::runtime_error {
+public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
+
 // "file:line: key: expected ..., found ..." — the one format of input errors.
 std::string input_message(const std::string& file, int line, const std::string& key,
                           const std::string& expected, const std::string& found);

@@ -27,6 +27,7 @@ struct KeySpec {
   KeySpec& range(double lo, double hi) { min = lo; max = hi; return *this; }
   KeySpec& positive() { min = 0; min_exclusive = true; return *this; }
   KeySpec& at_least(double lo) { min = lo; return *this; }
+  KeySpec& at_most(double hi) { max = hi; return *this; }
   KeySpec& one_of(std::vector<std::string> c) { choices = std::move(c); return *this; }
   KeySpec& allow_empty() { may_be_empty = true; return *this; }
   std::string range_text() const;  // "(0, inf)", "one of: a, b", "" when unrestricted
