@@ -43,7 +43,7 @@ def main():
     ax.legend()
     ax.set_title(os.path.basename(os.path.dirname(os.path.abspath(src))))
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    fig.savefig(out, dpi=120, format="png")  # the name may end in .part
     print(out)
 
 

@@ -293,6 +293,9 @@ int capture_main(int argc, char** argv) {
   } catch (const SolverError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;
+  } catch (const std::exception& e) {  // an output error, a file system error, memory
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
   }
   return 0;
 }

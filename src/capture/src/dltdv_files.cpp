@@ -9,18 +9,13 @@
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/io/output_file.hpp"
 #include "flexfly/io/text.hpp"
 
 namespace flexfly::capture {
 namespace {
 
-std::ofstream open_out(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", path));
-  return out;
-}
-
-void write_line(std::ofstream& out, const std::vector<double>& v) {
+void write_line(io::OutputFile& out, const std::vector<double>& v) {
   std::string line;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (i) line += ',';
@@ -29,7 +24,7 @@ void write_line(std::ofstream& out, const std::vector<double>& v) {
   out << line << '\n';
 }
 
-void write_header(std::ofstream& out, const std::vector<std::string>& names) {
+void write_header(io::OutputFile& out, const std::vector<std::string>& names) {
   for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
   out << '\n';
 }
@@ -78,12 +73,13 @@ void convert_pixel_origin(Tracks2D& tracks, PixelOrigin from, PixelOrigin to, do
 }
 
 void write_dlt_coefficients(const std::string& path, const std::vector<DltCamera>& cameras) {
-  auto out = open_out(path);
+  io::OutputFile out(path);
   for (int k = 0; k < 11; ++k) {
     std::vector<double> row;
     for (const auto& c : cameras) row.push_back(c.L[k]);
     write_line(out, row);
   }
+  out.commit();
 }
 
 std::vector<DltCamera> read_dlt_coefficients(const std::string& path) {
@@ -110,7 +106,7 @@ std::string xypts_column(int point, int camera, char axis) {
 }
 
 void write_xypts(const std::string& path, const Tracks2D& tr) {
-  auto out = open_out(path);
+  io::OutputFile out(path);
   std::vector<std::string> names;
   for (int p = 0; p < tr.points; ++p)
     for (int c = 0; c < tr.cameras; ++c) {
@@ -127,6 +123,7 @@ void write_xypts(const std::string& path, const Tracks2D& tr) {
       }
     write_line(out, row);
   }
+  out.commit();
 }
 
 Tracks2D read_xypts(const std::string& path, int expected_cameras, bool reject_empty_columns) {
@@ -174,7 +171,7 @@ Tracks2D read_xypts(const std::string& path, int expected_cameras, bool reject_e
 }
 
 void write_xyzpts(const std::string& path, const Tracks3D& tr) {
-  auto out = open_out(path);
+  io::OutputFile out(path);
   std::vector<std::string> names;
   for (int p = 0; p < tr.points; ++p)
     for (const char* a : {"X", "Y", "Z"}) names.push_back(fmt::format("pt{}_{}", p + 1, a));
@@ -185,10 +182,11 @@ void write_xyzpts(const std::string& path, const Tracks3D& tr) {
       for (int k = 0; k < 3; ++k) row[3 * p + k] = tr.at(f, p)(k);
     write_line(out, row);
   }
+  out.commit();
 }
 
 void write_xyzres(const std::string& path, const Tracks3D& tr) {
-  auto out = open_out(path);
+  io::OutputFile out(path);
   std::vector<std::string> names;
   for (int p = 0; p < tr.points; ++p) names.push_back(fmt::format("pt{}_dltres", p + 1));
   write_header(out, names);
@@ -197,6 +195,7 @@ void write_xyzres(const std::string& path, const Tracks3D& tr) {
     for (int p = 0; p < tr.points; ++p) row[p] = tr.residual[tr.index(f, p)];
     write_line(out, row);
   }
+  out.commit();
 }
 
 Tracks3D read_xyzpts(const std::string& path) {
@@ -229,9 +228,10 @@ void read_xyzres(const std::string& path, Tracks3D& tr) {
 }
 
 void write_frame_points(const std::string& path, const std::vector<Vec3>& points) {
-  auto out = open_out(path);
+  io::OutputFile out(path);
   write_header(out, {"x_m", "y_m", "z_m"});
   for (const auto& p : points) write_line(out, {p.x(), p.y(), p.z()});
+  out.commit();
 }
 
 std::vector<Vec3> read_frame_points(const std::string& path) {

@@ -1,4 +1,5 @@
 #include "flexfly/capture/fit.hpp"
+#include "flexfly/io/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -334,6 +335,7 @@ void write_fit_outputs(const std::string& dir, const FitResult& r) {
              std::asin(std::clamp(r.body[f](2, 0), -1.0, 1.0)), r.wing_base[f].x(),
              r.wing_base[f].y(), r.wing_base[f].z()});
     }
+    w.close();
   }
   {
     const double span = r.deformation.basis.x_scale;
@@ -353,6 +355,7 @@ void write_fit_outputs(const std::string& dir, const FitResult& r) {
       }
       w.row(row);
     }
+    w.close();
   }
   write_xyzpts(dir + "/xyzpts_fit.csv", r.fitted);
   write_xyzpts(dir + "/xyzpts_filled.csv", r.filled);
@@ -368,7 +371,7 @@ void write_fit_outputs(const std::string& dir, const FitResult& r) {
   j["observations"] = r.deformation.observations;
   j["deformation_rms_m"] = {r.deformation.rms.x(), r.deformation.rms.y(), r.deformation.rms.z()};
   j["gaps_filled"] = r.gaps_filled;
-  std::ofstream(dir + "/fit.json") << j.dump(2) << '\n';
+  io::write_file_atomically(dir + "/fit.json", j.dump(2) + '\n');
 }
 
 }  // namespace flexfly::capture

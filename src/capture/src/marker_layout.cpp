@@ -1,4 +1,5 @@
 #include "flexfly/capture/marker_layout.hpp"
+#include "flexfly/io/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -31,13 +32,13 @@ double MarkerLayout::max_chord() const {
 }
 
 void write_marker_layout(const std::string& path, const MarkerLayout& layout) {
-  std::ofstream out(path);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", path));
+  io::OutputFile out(path);
   out << "point,x_m,y_m,z_m,frame_marker,surface\n";
   for (const auto& m : layout.markers)
     out << (m.point + 1) << ',' << format_value(m.position.x()) << ','
         << format_value(m.position.y()) << ',' << format_value(m.position.z()) << ','
         << (m.frame_marker ? 1 : 0) << ',' << m.surface << '\n';
+  out.commit();
 }
 
 MarkerLayout read_marker_layout(const std::string& path) {

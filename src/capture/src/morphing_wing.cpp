@@ -1,4 +1,6 @@
 #include "flexfly/capture/morphing_wing.hpp"
+#include "flexfly/io/input_file.hpp"
+#include "flexfly/io/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -51,7 +53,7 @@ std::string array(const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + tf(v[i]);
   return s + "]";
 }
-void series(std::ofstream& out, const char* name, const FourierSeries& s) {
+void series(io::OutputFile& out, const char* name, const FourierSeries& s) {
   out << "\n[" << name << "]\na0 = " << tf(s.a0) << "\na = " << array(s.a)
       << "\nb = " << array(s.b) << "\n";
 }
@@ -71,16 +73,20 @@ struct Reader {
                                    table.empty() ? "" : table + ".", key));
     return *n;
   }
+  std::string at(const toml::node& n) const { return fmt::format("{}:{}", path, n.source().begin.line); }
   double number(const std::string& table, const std::string& key) const {
-    const auto v = node(table, key).value<double>();
-    if (!v)
-      throw InputError(fmt::format("{}: key '{}.{}': expected a number", path, table, key));
+    const toml::node& n = node(table, key);
+    const auto v = n.value<double>();
+    if (!v || !std::isfinite(*v))
+      throw InputError(fmt::format("{}: key '{}.{}': expected a finite number", at(n), table, key));
     return *v;
   }
+  // Polynomial degrees and harmonics: small non-negative integers.
   int integer(const std::string& table, const std::string& key) const {
-    const auto v = node(table, key).value<std::int64_t>();
-    if (!v)
-      throw InputError(fmt::format("{}: key '{}.{}': expected an integer", path, table, key));
+    const toml::node& n = node(table, key);
+    const auto v = n.value<std::int64_t>();
+    if (!v || *v < 0 || *v > 1000)
+      throw InputError(fmt::format("{}: key '{}.{}': expected an integer in [0, 1000]", at(n), table, key));
     return static_cast<int>(*v);
   }
   std::vector<double> numbers(const std::string& table, const std::string& key) const {
@@ -91,8 +97,8 @@ struct Reader {
     std::vector<double> v;
     for (const auto& e : *a) {
       const auto x = e.value<double>();
-      if (!x)
-        throw InputError(fmt::format("{}: key '{}.{}': expected numbers only", path, table, key));
+      if (!x || !std::isfinite(*x))
+        throw InputError(fmt::format("{}: key '{}.{}': expected finite numbers only", at(e), table, key));
       v.push_back(*x);
     }
     return v;
@@ -112,8 +118,7 @@ struct Reader {
 }  // namespace
 
 void write_morphing_wing(const std::string& path, const MorphingWing& w) {
-  std::ofstream out(path);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", path));
+  io::OutputFile out(path);
   out << "# flexfly morphing wing: rigid kinematics + deformation field (docs/capture.md).\n"
          "# Angles in rad: Q(t) = a0/2 + sum_k a_k cos(2 pi k f t) + b_k sin(2 pi k f t).\n"
          "# Deformation: Eq. 3.1 of the thesis, d(x,y,t) = sum_(i,j,k) [a1 cos(k pi t/T) + a2 "
@@ -138,12 +143,13 @@ void write_morphing_wing(const std::string& path, const MorphingWing& w) {
   out << "\n[planform]\nx_le_m = " << array(w.planform.x_le) << "\ny_le_m = "
       << array(w.planform.y_le) << "\nx_te_m = " << array(w.planform.x_te)
       << "\ny_te_m = " << array(w.planform.y_te) << "\n";
+  out.commit();
 }
 
 MorphingWing read_morphing_wing(const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(io::read_input_file(path, io::kMaxInputFileBytes, "a morphing-wing file (TOML)"), path);
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
   }
@@ -158,6 +164,9 @@ MorphingWing read_morphing_wing(const std::string& path) {
   w.stroke_plane = r.number("", "stroke_plane_rad");
   w.span = r.number("", "span_m");
   w.chord = r.number("", "chord_m");
+  if (!(w.frequency > 0 && w.span > 0 && w.chord > 0))
+    throw InputError(fmt::format("{}: keys 'frequency_hz', 'span_m', 'chord_m': expected values > 0, found {}, {}, {}",
+                                 path, w.frequency, w.span, w.chord));
   w.positional = r.series("positional", w.frequency);
   w.elevation = r.series("elevation", w.frequency);
   w.feathering = r.series("feathering", w.frequency);

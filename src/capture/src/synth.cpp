@@ -1,4 +1,5 @@
 #include "flexfly/capture/synth.hpp"
+#include "flexfly/io/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -280,14 +281,15 @@ void write_synthetic(const std::string& dir, const SynthRecording& r) {
       {"surface_visibility", o.surface_visibility},
       {"back_side", r.back_side},
   };
-  std::ofstream(dir + "/synth.json") << j.dump(2) << '\n';
+  io::write_file_atomically(dir + "/synth.json", j.dump(2) + '\n');
   // True kinematics, for comparison with the fit.
-  std::ofstream k(dir + "/true_kinematics.csv");
+  io::OutputFile k(dir + "/true_kinematics.csv");
   k << "time_s,positional_rad,elevation_rad,feathering_rad\n";
   for (std::size_t f = 0; f < r.time.size(); ++f)
     k << format_value(r.time[f]) << ',' << format_value(r.angles[f].positional) << ','
       << format_value(r.angles[f].elevation) << ',' << format_value(r.angles[f].feathering)
       << '\n';
+  k.commit();
 }
 
 }  // namespace flexfly::capture

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "case_model.hpp"
@@ -12,6 +11,7 @@
 #include "flexfly/core/log.hpp"
 #include "flexfly/core/progress_observer.hpp"
 #include "flexfly/core/units.hpp"
+#include "flexfly/io/output_file.hpp"
 #include "stop_on_signal.hpp"
 
 namespace flexfly::cli {
@@ -157,8 +157,8 @@ RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_de
   r.end_time = sim.latest().loads.t;
   r.samples = int(sim.history().size());
   if (stopped) r.stop_signal = stop.signal_number();
-  std::ofstream(std::filesystem::path(dir) / "summary.json")
-      << summary_json(c, aoa_deg, sim, avg, cost, stopped).dump(2) << "\n";
+  io::write_file_atomically((std::filesystem::path(dir) / "summary.json").string(),
+                            summary_json(c, aoa_deg, sim, avg, cost, stopped).dump(2) + "\n");
   log::info("cfd AoA {:g}: {} steps, {:.1f} sub-iterations per step, {:.0f} s wall ({:.0f} s per revolution), "
             "overset assembly {:.1f} s ({} times)",
             aoa_deg, cost.steps, cost.subiterations_per_step, cost.wall_seconds, cost.wall_seconds_per_revolution,

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <variant>
 
@@ -13,6 +12,8 @@
 #include "case_model.hpp"
 #include "flexfly/core/log.hpp"
 #include "flexfly/core/units.hpp"
+#include "flexfly/io/output_file.hpp"
+#include "flexfly/io/output_folder.hpp"
 #include "flexfly/quasisteady/blade_element.hpp"
 #include "flexfly/quasisteady/coefficients.hpp"
 
@@ -63,6 +64,11 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
            fmt::format("at most freeflight.wingbeats = {}", p.wingbeats),
            fmt::format("{}", p.tethered_wingbeats));
   p.steps_per_wingbeat = static_cast<int>(c.integer("freeflight.steps_per_wingbeat"));
+  if (const std::int64_t steps = std::int64_t(p.wingbeats) * p.steps_per_wingbeat; steps > kMaxSteps)
+    c.fail("freeflight.steps_per_wingbeat",
+           fmt::format("at most {} steps in all (freeflight.wingbeats = {} times steps per wingbeat)", kMaxSteps,
+                       p.wingbeats),
+           fmt::format("{}, {} steps", p.steps_per_wingbeat, steps));
   p.trim = c.boolean("freeflight.trim");
   p.free_trim = c.boolean("freeflight.free_trim");
   p.periodic_release = c.boolean("freeflight.periodic_release");
@@ -96,8 +102,8 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
   const coupling::FreeFlightParams p = free_flight_params(c);
   const model::Planform wing = case_planform(c);
   const std::string dir = output_folder(c, file, output);
-  std::filesystem::create_directories(dir);
-  std::ofstream(std::filesystem::path(dir) / "case.resolved.toml") << c.resolved_toml();
+  io::prepare_output_folder(dir);
+  io::write_file_atomically((std::filesystem::path(dir) / "case.resolved.toml").string(), c.resolved_toml());
   log::info("run {}: {} (free flight) into {}", c.file(), c.string("title"), dir);
   const coupling::FreeFlightResult r = coupling::run_free_flight(p, wing, dir);
 

@@ -1,6 +1,7 @@
 // flexfly: insect flight with flexible wings and bodies. One executable, one subcommand per job.
 #include <CLI/CLI.hpp>
 #include <cstring>
+#include <new>
 #include <iostream>
 
 #include "flexfly/core/error.hpp"
@@ -50,6 +51,15 @@ int main(int argc, char** argv) {
   } catch (const flexfly::SolverError& e) {
     std::cerr << "flexfly: solver stopped: " << e.what() << "\n";
     return 3;
+  } catch (const flexfly::OutputError& e) {
+    std::cerr << "flexfly: cannot write: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "flexfly: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {  // a file system error or a bug: a message, never an abort
+    std::cerr << "flexfly: error: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

@@ -1,11 +1,16 @@
 #include "plot_command.hpp"
 #include "flexfly/core/paths.hpp"
 
+#include <fmt/format.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/io/csv.hpp"
 
 namespace flexfly::cli {
 namespace {
@@ -21,14 +26,41 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
+// The CSV is read here first, so that a damaged or binary file is an error naming its line and
+// column, not a Python traceback.
+void check_plottable(const std::string& path) {
+  const io::CsvTable t = io::read_csv(path);
+  bool coefficients = false;
+  for (const auto& c : t.columns) coefficients |= c == "Cv" || c == "Ch" || c.rfind("C_", 0) == 0;
+  if (!coefficients)
+    throw InputError(fmt::format("{}: expected coefficient columns (Cv, Ch, C_...) to plot", path));
+  if (!t.has("t_s") && !t.has("revolution_angle_deg"))
+    throw InputError(fmt::format("{}: expected a column t_s or revolution_angle_deg", path));
+}
+
 int plot(const PlotOptions& o) {
-  if (!std::filesystem::exists(o.csv)) throw InputError(o.csv + ": file not found");
+  check_plottable(o.csv);
+  const std::string png =
+      o.png.empty() ? (std::filesystem::path(o.csv).parent_path() / "forces.png").string() : o.png;
+  // The script draws into png.part; the PNG appears whole, or not at all.
+  const std::string part = png + ".part";
   // Debian's interpreter, where python3-matplotlib lives (scripts/install-deps.sh).
   const std::string script = source_path("scripts/plot_forces.py");
-  const std::string cmd = "/usr/bin/python3 " + quoted(script) + " " + quoted(o.csv) +
-                          (o.png.empty() ? "" : " " + quoted(o.png));
+  const std::string cmd = "/usr/bin/python3 " + quoted(script) + " " + quoted(o.csv) + " " + quoted(part) +
+                          " >/dev/null";
   const int rc = std::system(cmd.c_str());
-  return rc == 0 ? 0 : 1;
+  if (rc != 0) {
+    std::remove(part.c_str());
+    throw OutputError(fmt::format("{}: the plot script failed (status {})", png, rc));
+  }
+  std::error_code ec;
+  std::filesystem::rename(part, png, ec);
+  if (ec) {
+    std::remove(part.c_str());
+    throw OutputError(fmt::format("{}: cannot rename {} to it: {}", png, part, ec.message()));
+  }
+  std::cout << png << "\n";
+  return 0;
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -13,6 +12,7 @@
 #include "case_model.hpp"
 #include "flexfly/core/units.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/io/output_file.hpp"
 #include "flexfly/io/vtk.hpp"
 #include "flexfly/model/wing_mesh.hpp"
 
@@ -71,7 +71,7 @@ void write_wing_frames(const io::Case& c, const model::Planform& wing,
     io::write_vtp((std::filesystem::path(dir) / name).string(), s);
     pvd.add(times[i], name);
   }
-  pvd.write();
+  pvd.write();  // last: wing.pvd names only frames that are whole
 }
 
 }  // namespace
@@ -89,7 +89,7 @@ RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, doubl
   const auto kin = model::make_kinematics(case_kinematics(c, aoa_deg));
   const double end = case_end_time(c, *kin);
   const quasisteady::BladeElementModel bem(wing, case_quasisteady_params(c));
-  const int n = static_cast<int>(std::ceil(end / c.real("time.dt") - 1e-9));
+  const int n = static_cast<int>(case_step_count(c, end));  // at most kMaxSteps
   const std::vector<double> times = time_grid(0, end, n);
   std::optional<quasisteady::WingInertia> inertia;
   if (c.real("wing.mass") > 0) inertia = quasisteady::plate_inertia_for_mass(wing, c.real("wing.mass"));
@@ -99,6 +99,7 @@ RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, doubl
   io::CsvWriter csv((std::filesystem::path(dir) / "forces.csv").string(),
                     quasisteady::csv_columns());
   for (const auto& s : ts.samples) csv.row(quasisteady::csv_row(s));
+  csv.close();
   write_wing_frames(c, wing, *kin, times, dir);
 
   RunSummary r;
@@ -124,7 +125,7 @@ RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, doubl
   j["S3_m5"] = wing.S3();
   if (r.unsteady) j["unsteady"] = phase_average_json(*r.unsteady);
   if (r.steady) j["steady"] = phase_average_json(*r.steady);
-  std::ofstream(std::filesystem::path(dir) / "summary.json") << j.dump(2) << "\n";
+  io::write_file_atomically((std::filesystem::path(dir) / "summary.json").string(), j.dump(2) + "\n");
   return r;
 }
 

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +13,8 @@
 #include "flexfly/core/log.hpp"
 #include "flexfly/core/progress.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/io/output_file.hpp"
+#include "flexfly/io/output_folder.hpp"
 #include "quasisteady_run.hpp"
 #include "thesis_tables.hpp"
 
@@ -63,6 +64,7 @@ void write_sweep(const std::string& path, const std::vector<RunSummary>& runs) {
            u ? u->cv_rigid : nan, u ? u->ch_rigid : nan, s ? s->cv_rigid : nan,
            s ? s->ch_rigid : nan});
   }
+  w.close();
 }
 
 int run(const RunOptions& o) {
@@ -77,8 +79,8 @@ int run(const RunOptions& o) {
   const bool cfd = c.string("aero") == "cfd";
 
   const std::string dir = output_folder(c, o.file, o.output);
-  std::filesystem::create_directories(dir);
-  std::ofstream(std::filesystem::path(dir) / "case.resolved.toml") << c.resolved_toml();
+  io::prepare_output_folder(dir);
+  io::write_file_atomically((std::filesystem::path(dir) / "case.resolved.toml").string(), c.resolved_toml());
   log::info("run {}: {} into {}", c.file(), c.string("title"), dir);
 
   std::vector<RunSummary> runs;

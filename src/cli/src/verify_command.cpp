@@ -4,12 +4,13 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/io/output_file.hpp"
+#include "flexfly/io/output_folder.hpp"
 #include "verify_suites.hpp"
 
 namespace flexfly::cli {
@@ -39,7 +40,7 @@ int run_verify(const VerifyOptions& o) {
   if (chosen.empty())
     for (const auto& s : all) chosen.push_back(&s);
 
-  std::filesystem::create_directories(o.output);
+  io::prepare_output_folder(o.output);
   std::vector<CheckResult> every;
   std::string markdown;
   for (const Suite* s : chosen) {
@@ -53,8 +54,8 @@ int run_verify(const VerifyOptions& o) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << "\n== " << s->name << " (" << fmt::format("{:.1f}", wall) << " s) ==\n"
               << format_results(rows);
-    std::ofstream(std::filesystem::path(o.output) / (s->name + ".json")) << results_json(rows)
-                                                                          << "\n";
+    io::write_file_atomically((std::filesystem::path(o.output) / (s->name + ".json")).string(),
+                              results_json(rows) + "\n");
     markdown += fmt::format("\n## {} ({} variant, {:.1f} s wall)\n\n{}", s->name,
                             o.full ? "full" : "quick", wall, results_markdown(rows));
     every.insert(every.end(), rows.begin(), rows.end());
@@ -64,10 +65,11 @@ int run_verify(const VerifyOptions& o) {
   std::cout << fmt::format("\n{} passed, {} failed\n", every.size() - failed, failed);
   std::cout << "results: " << o.output << "/<suite>.json\n";
   if (!o.markdown.empty()) {
-    std::ofstream md(o.markdown);
-    md << "# Verification table\n\nWritten by `flexfly verify" << (o.full ? " --full" : "")
-       << " --markdown " << o.markdown << "`. Each row: the value flexfly computes, the "
-       << "reference, the criterion, and where the reference comes from.\n" << markdown;
+    io::write_file_atomically(
+        o.markdown, fmt::format("# Verification table\n\nWritten by `flexfly verify{} --markdown {}`. Each row: the "
+                                "value flexfly computes, the reference, the criterion, and where the reference "
+                                "comes from.\n{}",
+                                o.full ? " --full" : "", o.markdown, markdown));
   }
   return failed == 0 ? 0 : 1;
 }

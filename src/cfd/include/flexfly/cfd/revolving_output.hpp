@@ -25,11 +25,13 @@ std::vector<double> forces_row(const RevolvingSample& s);
 std::vector<RevolvingSample> read_earlier_samples(const std::string& checkpoint);
 
 // Writes `earlier` (the rows of the run a restart continues), then every sample later than them.
+// The rows grow in forces.csv.part (each one flushed) and become forces.csv at the end.
 class ForcesCsv : public RevolvingObserver {
 public:
   ForcesCsv(const std::string& path, std::vector<RevolvingSample> earlier);
   void begin(const RevolvingWingCfd& sim) override;
   void after_step(const RevolvingWingCfd& sim) override;
+  void end(const RevolvingWingCfd&) override { csv_.close(); }
 
 private:
   bool is_new(const RevolvingSample& s) const;

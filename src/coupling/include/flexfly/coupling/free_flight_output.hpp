@@ -16,6 +16,7 @@ class StepsCsv : public Observer<FreeFlight> {
 public:
   explicit StepsCsv(const std::string& path);
   void after_step(const FreeFlight& sim) override;
+  void end(const FreeFlight&) override { csv_.close(); }
 
 private:
   io::CsvWriter csv_;
@@ -25,6 +26,7 @@ class WingbeatsCsv : public Observer<FreeFlight> {
 public:
   explicit WingbeatsCsv(const std::string& path);
   void after_step(const FreeFlight& sim) override;
+  void end(const FreeFlight&) override { csv_.close(); }
 
 private:
   io::CsvWriter csv_;
