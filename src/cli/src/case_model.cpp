@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include <cmath>
+#include <filesystem>
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/capture/morphing_wing.hpp"
@@ -18,8 +19,17 @@
 namespace flexfly::cli {
 namespace {
 
+// The file that `key` names, which must exist: a missing one is an error naming the key.
+std::string named_file(const io::Case& c, const std::string& key) {
+  const std::string p = c.path_of(key);
+  if (!p.empty() && !std::filesystem::is_regular_file(p))
+    c.fail(key, "an existing regular file",
+           fmt::format("'{}' ({})", p, std::filesystem::exists(p) ? "not a regular file" : "not found"));
+  return p;
+}
+
 std::string outline_data(const io::Case& c) {
-  const std::string p = c.path_of("wing.outline_data");
+  const std::string p = named_file(c, "wing.outline_data");
   return p.empty() ? source_path("data/hawkmoth_wing.toml") : p;
 }
 }  // namespace
@@ -48,18 +58,13 @@ model::Planform case_planform(const io::Case& c) {
     return model::make_beta_planform(b, scale);
   }
   // outline-csv
-  const std::string file = c.path_of("wing.outline_file");
+  const std::string file = named_file(c, "wing.outline_file");
   if (file.empty())
     c.fail("wing.outline_file", "a CSV file name for planform = \"outline-csv\"", "none");
   const io::CsvTable t = io::read_csv(file);
-  const auto x = t.values("x"), y = t.values("y");
+  const auto x = t.finite_values("x"), y = t.finite_values("y");
   std::vector<model::Vec2> pts;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
-      throw InputError(fmt::format("{}: row {}: expected numbers in x and y, found a missing value",
-                                   file, i + 1));
-    pts.emplace_back(x[i], y[i]);
-  }
+  for (std::size_t i = 0; i < x.size(); ++i) pts.emplace_back(x[i], y[i]);
   return model::make_polygon_planform(pts, scale, file);
 }
 
@@ -85,7 +90,7 @@ model::FourierSeries series(const capture::FourierSeries& f) {
 }  // namespace
 
 capture::MorphingWing case_morphing_wing(const io::Case& c) {
-  const std::string file = c.path_of("morphing.file");
+  const std::string file = named_file(c, "morphing.file");
   if (file.empty()) c.fail("morphing.file", "a morphing-wing file for kinematics.type = \"morphing\"", "none");
   return capture::read_morphing_wing(file);
 }
@@ -120,7 +125,7 @@ model::KinematicsParams case_kinematics(const io::Case& c, double aoa_deg) {
     model::FlappingParams p = model::harmonic_flapping(
         f, c.real("flapping.amplitude") * kDeg, beta, c.real("flapping.alpha_mid") * kDeg,
         c.real("flapping.alpha_amp") * kDeg);
-    const std::string file = c.path_of("flapping.kinematics_file");
+    const std::string file = named_file(c, "flapping.kinematics_file");
     if (!file.empty()) {
       const model::FlusiKinematics k = model::read_flusi_kinematics(file);
       p.phi = k.phi;
@@ -130,17 +135,17 @@ model::KinematicsParams case_kinematics(const io::Case& c, double aoa_deg) {
     p.side = side;
     return p;
   }
-  const std::string file = c.path_of("tabulated.file");
+  const std::string file = named_file(c, "tabulated.file");
   if (file.empty()) c.fail("tabulated.file", "a CSV file for kinematics.type = \"tabulated\"", "none");
   const io::CsvTable t = io::read_csv(file);
   model::TabulatedParams p;
   p.frequency = f;
   p.stroke_plane = beta;
   p.side = side;
-  p.phase = t.values("phase");
-  for (double v : t.values("phi_deg")) p.phi.push_back(v * kDeg);
-  for (double v : t.values("theta_deg")) p.theta.push_back(v * kDeg);
-  for (double v : t.values("alpha_deg")) p.alpha.push_back(v * kDeg);
+  p.phase = t.finite_values("phase");
+  for (double v : t.finite_values("phi_deg")) p.phi.push_back(v * kDeg);
+  for (double v : t.finite_values("theta_deg")) p.theta.push_back(v * kDeg);
+  for (double v : t.finite_values("alpha_deg")) p.alpha.push_back(v * kDeg);
   return p;
 }
 
@@ -154,7 +159,20 @@ double case_end_time(const io::Case& c, const model::Kinematics& k) {
   if (dt * 4 > end)
     c.fail("time.dt", fmt::format("a time step of at most a quarter of the run ({:g} s)", end),
            fmt::format("{:g} s", dt));
+  case_step_count(c, end);
   return end;
+}
+
+std::int64_t case_step_count(const io::Case& c, double end) {
+  const double dt = c.real("time.dt");
+  const double steps = std::ceil(end / dt - 1e-9);  // in double: no overflow before the check
+  if (!(steps <= double(kMaxSteps))) {
+    const std::string from = c.given("time.end") ? "time.end" : "the kinematics' end (time.end = 0)";
+    c.fail("time.dt",
+           fmt::format("at most {} steps over the run: {} = {:g} s over time.dt", kMaxSteps, from, end),
+           fmt::format("{:g} s, {:.3g} steps", dt, steps));
+  }
+  return static_cast<std::int64_t>(steps);
 }
 
 quasisteady::QuasiSteadyParams case_quasisteady_params(const io::Case& c) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // From a validated case to the model layer's objects. Cross-key checks live here (a mean chord
 // longer than the wing, an r2 outside what r1 allows, a time step longer than the run): they
 // stop with the case's file, line and key before anything is computed.
@@ -24,5 +25,10 @@ quasisteady::QuasiSteadyParams case_quasisteady_params(const io::Case& c);
 capture::MorphingWing case_morphing_wing(const io::Case& c);
 // End time of the run (s): time.end, or the kinematics' natural end.
 double case_end_time(const io::Case& c, const model::Kinematics& k);
+// The most time steps a run may take (time.end / time.dt; free flight: wingbeats times steps
+// per wingbeat): its samples are kept in memory.
+inline constexpr std::int64_t kMaxSteps = 2'000'000;
+// Steps of the run to `end` with time.dt, checked against kMaxSteps (InputError naming the keys).
+std::int64_t case_step_count(const io::Case& c, double end);
 
 }  // namespace flexfly::cli

@@ -29,11 +29,11 @@ void add_run_air_and_wing_keys(io::Schema& s) {
            "embedded case). --output on the command line wins.");
   s.integer("output.vtk_frames", 60, "-",
             "Wing-surface VTK frames written over the run (wing.pvd); 0 writes none.")
-      .at_least(0);
+      .range(0, 100000);
 
   s.section("air", "The fluid: air at the thesis's conditions.");
-  s.real("air.rho", 1.225, "kg/m^3", "Density (thesis Table 4.1).").positive();
-  s.real("air.nu", 1.5e-5, "m^2/s", "Kinematic viscosity (thesis ch. 2 and Table 4.1).").positive();
+  s.real("air.rho", 1.225, "kg/m^3", "Density (thesis Table 4.1).").positive().at_most(1e4);
+  s.real("air.nu", 1.5e-5, "m^2/s", "Kinematic viscosity (thesis ch. 2 and Table 4.1).").positive().at_most(1);
 
   s.section("wing", "Wing planform, scaled to R and c_m (span to R, chord affinely to c_m).");
   s.string("wing.planform", "hawkmoth2",
@@ -47,8 +47,8 @@ void add_run_air_and_wing_keys(io::Schema& s) {
   s.string("wing.outline_file", "",
            "CSV outline for planform = outline-csv: columns x (span, from the base) and y "
            "(chordwise, leading edge at +y), one closed polygon, any length unit.");
-  s.real("wing.R", 0.0505, "m", "Wing length, base to tip (thesis ch. 2: 5.05 cm).").positive();
-  s.real("wing.c_m", 0.0183, "m", "Mean chord S/R (thesis ch. 2: 1.83 cm).").positive();
+  s.real("wing.R", 0.0505, "m", "Wing length, base to tip (thesis ch. 2: 5.05 cm).").positive().at_most(100);
+  s.real("wing.c_m", 0.0183, "m", "Mean chord S/R (thesis ch. 2: 1.83 cm).").positive().at_most(100);
   s.real("wing.r1_hat", 0.436, "-",
          "beta planform: non-dimensional radius of the first moment of area (Ellington 1984).")
       .range(0, 1)
@@ -59,7 +59,7 @@ void add_run_air_and_wing_keys(io::Schema& s) {
   s.real("wing.mass", 35e-6, "kg",
          "Mass of one wing, spread uniformly over the planform (thesis Table 4.1: 35 mg); "
          "used for the inertial power.")
-      .at_least(0);
+      .range(0, 1e3);
   s.integer("wing.mesh_span_intervals", 24, "-",
             "Spanwise elements of the triangulated mid-surface (VTK output, shell mesh).")
       .range(2, 1000);
@@ -68,15 +68,15 @@ void add_run_air_and_wing_keys(io::Schema& s) {
 void add_body_and_kinematics_keys(io::Schema& s) {
   s.section("body", "Hawkmoth body segments (Table 4.1 masses; lengths are assumed Manduca sexta "
                     "values, see docs/model.md).");
-  s.real("body.head_mass", 107e-6, "kg", "Head mass (Table 4.1: 107 mg).").positive();
-  s.real("body.thorax_mass", 596e-6, "kg", "Thorax mass (Table 4.1: 596 mg).").positive();
-  s.real("body.abdomen_mass", 818e-6, "kg", "Abdomen mass (Table 4.1: 818 mg).").positive();
-  s.real("body.head_length", 6.0e-3, "m", "Head length along the body axis.").positive();
-  s.real("body.thorax_length", 13.0e-3, "m", "Thorax length along the body axis.").positive();
-  s.real("body.abdomen_length", 26.0e-3, "m", "Abdomen length along the body axis.").positive();
-  s.real("body.head_diameter", 6.0e-3, "m", "Head diameter.").positive();
-  s.real("body.thorax_diameter", 10.0e-3, "m", "Thorax diameter.").positive();
-  s.real("body.abdomen_diameter", 9.0e-3, "m", "Abdomen diameter.").positive();
+  s.real("body.head_mass", 107e-6, "kg", "Head mass (Table 4.1: 107 mg).").positive().at_most(1e3);
+  s.real("body.thorax_mass", 596e-6, "kg", "Thorax mass (Table 4.1: 596 mg).").positive().at_most(1e3);
+  s.real("body.abdomen_mass", 818e-6, "kg", "Abdomen mass (Table 4.1: 818 mg).").positive().at_most(1e3);
+  s.real("body.head_length", 6.0e-3, "m", "Head length along the body axis.").positive().at_most(100);
+  s.real("body.thorax_length", 13.0e-3, "m", "Thorax length along the body axis.").positive().at_most(100);
+  s.real("body.abdomen_length", 26.0e-3, "m", "Abdomen length along the body axis.").positive().at_most(100);
+  s.real("body.head_diameter", 6.0e-3, "m", "Head diameter.").positive().at_most(100);
+  s.real("body.thorax_diameter", 10.0e-3, "m", "Thorax diameter.").positive().at_most(100);
+  s.real("body.abdomen_diameter", 9.0e-3, "m", "Abdomen diameter.").positive().at_most(100);
 
   s.section("kinematics", "Which prescribed wing motion drives the case.");
   s.string("kinematics.type", "revolving",
@@ -90,16 +90,16 @@ void add_body_and_kinematics_keys(io::Schema& s) {
           "Angle of attack, the geometric pitch about the span axis; an array runs a sweep.")
       .range(-90, 90);
   s.real("revolving.omega", 104.41, "rad/s", "Steady angular velocity Omega (thesis ch. 2).")
-      .positive();
+      .positive().at_most(1e5);
   s.real("revolving.t_accel", 5.6916e-3, "s",
          "End of the acceleration T_accel: 1.64 c_m/U_ref with the chapter 2 numbers "
          "(0 = impulsive start).")
-      .at_least(0);
+      .range(0, 1e6);
   s.real("revolving.revolutions", 3.0, "-", "Steady revolutions after T_accel (thesis: 3).")
-      .positive();
+      .positive().at_most(1e6);
 
   s.section("flapping", "Flapping wing (thesis ch. 3-4): stroke plane and Fourier angles.");
-  s.real("flapping.frequency", 26.0, "Hz", "Wingbeat frequency (Table 4.1).").positive();
+  s.real("flapping.frequency", 26.0, "Hz", "Wingbeat frequency (Table 4.1).").positive().at_most(1e5);
   s.real("flapping.stroke_plane", 24.0, "deg", "Stroke plane angle to the horizontal (Table 4.1).")
       .range(-90, 90);
   s.real("flapping.amplitude", 97.98, "deg",
@@ -116,7 +116,7 @@ void add_body_and_kinematics_keys(io::Schema& s) {
   s.string("flapping.side", "right", "Which wing: right, or its mirror image left.")
       .one_of({"right", "left"});
   s.real("flapping.wingbeats", 3.0, "-", "Wingbeats simulated (flapping, tabulated and morphing).")
-      .positive();
+      .positive().at_most(1e6);
 }
 
 void add_recorded_kinematics_keys(io::Schema& s) {
@@ -147,11 +147,12 @@ void add_quasisteady_and_time_keys(io::Schema& s) {
          "Rotational-force coefficient C_rot; negative: the theoretical pi (3/4 - x0) per strip.");
 
   s.section("time", "Time stepping of the run.");
-  s.real("time.dt", 1e-4, "s", "Output and integration time step.").positive();
+  s.real("time.dt", 1e-4, "s",
+         "Output and integration time step; the run's end over it is at most 2000000 steps.").positive().at_most(1e6);
   s.real("time.end", 0.0, "s",
          "End time; 0 = the kinematics' natural end (revolving: T_accel + revolutions; "
          "flapping: wingbeats).")
-      .at_least(0);
+      .range(0, 1e9);
 }
 
 io::Schema build() {

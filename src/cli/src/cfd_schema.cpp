@@ -98,7 +98,7 @@ void add_cfd_solver_keys(io::Schema& s) {
       .allow_empty();
   s.integer("cfd.checkpoint_steps", 50, "-",
             "Write checkpoint.chk every this many steps (and at the end); 0: at the end only.")
-      .at_least(0);
+      .range(0, 1000000000);
   s.string("cfd.restart", "", "Checkpoint to continue from (checkpoint.chk of an earlier run); empty: from rest.");
 }
 

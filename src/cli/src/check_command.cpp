@@ -11,7 +11,10 @@
 #include "case_loading.hpp"
 #include "case_model.hpp"
 #include "case_schema.hpp"
+#include "cfd_run.hpp"
+#include "freeflight_run.hpp"
 #include "flexfly/io/csv.hpp"
+#include "flexfly/io/output_folder.hpp"
 
 namespace flexfly::cli {
 namespace {
@@ -24,13 +27,12 @@ struct CheckOptions {
 };
 
 void write_kinematics_csv(const std::string& path, const model::Kinematics& k, double end,
-                          double dt) {
+                          double dt, std::int64_t n) {
   io::CsvWriter w(path, {"t_s", "revolution_angle_deg", "phi_deg", "theta_deg", "alpha_deg",
                          "omega_x_rad_s", "omega_y_rad_s", "omega_z_rad_s", "alpha_x_rad_s2",
                          "alpha_y_rad_s2", "alpha_z_rad_s2", "span_x", "span_y", "span_z"});
-  const int n = static_cast<int>(std::ceil(end / dt - 1e-9));
-  for (int i = 0; i <= n; ++i) {
-    const double t = std::min(i * dt, end);
+  for (std::int64_t i = 0; i <= n; ++i) {
+    const double t = std::min(double(i) * dt, end);
     const Pose p = k.pose(t);
     const model::StrokeAngles a = k.angles(t);
     const Vec3 span = p.rotation.col(0);
@@ -39,6 +41,7 @@ void write_kinematics_csv(const std::string& path, const model::Kinematics& k, d
            p.omega.x(), p.omega.y(), p.omega.z(), p.alpha.x(), p.alpha.y(), p.alpha.z(), span.x(),
            span.y(), span.z()});
   }
+  w.close();
 }
 
 int run_check(const CheckOptions& o) {
@@ -49,6 +52,8 @@ int run_check(const CheckOptions& o) {
   const auto kin = model::make_kinematics(case_kinematics(c, aoa));
   const double end = case_end_time(c, *kin);
   const DerivedQuantities d = derived_quantities(c);
+  check_cfd_case(c);  // the cross-key checks that `run` makes
+  if (is_free_flight_case(c)) free_flight_params(c);
 
   std::cout << fmt::format("case {}: valid\n", c.file());
   std::cout << fmt::format("  kinematics        {} ({} s, dt {} s)\n", kin->kind(), end, c.real("time.dt"));
@@ -71,9 +76,9 @@ int run_check(const CheckOptions& o) {
                            body.inertia(1, 1), body.inertia(2, 2));
   if (o.dry_run) {
     const std::string dir = o.output.empty() ? output_folder(c, o.file, "") : o.output;
-    std::filesystem::create_directories(dir);
+    io::prepare_output_folder(dir);
     const std::string path = dir + "/kinematics.csv";
-    write_kinematics_csv(path, *kin, end, c.real("time.dt"));
+    write_kinematics_csv(path, *kin, end, c.real("time.dt"), case_step_count(c, end));
     std::cout << "  kinematics written to " << path << "\n";
   }
   return 0;

@@ -18,7 +18,7 @@ void add_freeflight_body_keys(io::Schema& s) {
       .range(1, 100000);
   s.integer("freeflight.tethered_wingbeats", 1, "-",
             "Wingbeats with the body held before the release (thesis: 1).")
-      .at_least(0);
+      .range(0, 100000);
   s.integer("freeflight.steps_per_wingbeat", 100, "-", "Body time steps per wingbeat.")
       .range(8, 100000);
   s.real("freeflight.thoracic_angle", 40.0, "deg",

@@ -67,7 +67,7 @@ TEST(CaseFiles, DefaultCaseIsTheThesisRevolvingWing) {
 TEST(CaseFilesBadInput, NegativeMass) {
   const auto m = error_of({"body.thorax_mass=-5e-4"});
   EXPECT_TRUE(has(m, "body.thorax_mass")) << m;
-  EXPECT_TRUE(has(m, "(0, inf) kg")) << m;
+  EXPECT_TRUE(has(m, "(0, 1000] kg")) << m;
 }
 
 TEST(CaseFilesBadInput, InconsistentGeometry) {

@@ -4,11 +4,11 @@
 #include <numbers>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/io/input_file.hpp"
 
 namespace flexfly::model {
 namespace {
@@ -19,6 +19,8 @@ std::string trim(const std::string& s) {
   const auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
 }
+
+constexpr double kMaxCoefficient = 1e6;  // deg or rad; nfft too
 
 struct Entry {
   std::string value;
@@ -93,8 +95,10 @@ std::vector<double> parse_numbers(const Entry& en, const std::string& key,
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != tok.size())
-      throw InputError(input_message(source, en.line, "kinematics." + key, "numbers", tok));
+    // Finite and bounded: a NaN or an absurd coefficient would only give NaN forces later.
+    if (used != tok.size() || !std::isfinite(x) || std::abs(x) > kMaxCoefficient)
+      throw InputError(input_message(source, en.line, "kinematics." + key,
+                                     fmt::format("finite numbers of magnitude at most {:g}", kMaxCoefficient), tok));
     v.push_back(x);
   }
   return v;
@@ -156,12 +160,8 @@ FlusiKinematics parse_flusi_kinematics(const std::string& text, const std::strin
 }
 
 FlusiKinematics read_flusi_kinematics(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(input_message(path, 0, "file", "a readable FLUSI kinematics file",
-                                          "cannot open it"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_flusi_kinematics(ss.str(), path);
+  return parse_flusi_kinematics(io::read_input_file(path, io::kMaxInputFileBytes, "a FLUSI kinematics file"),
+                                path);
 }
 
 }  // namespace flexfly::model

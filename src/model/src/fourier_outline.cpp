@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "flexfly/core/error.hpp"
+#include "flexfly/io/input_file.hpp"
 
 namespace flexfly::model {
 
@@ -40,9 +41,10 @@ double number(const toml::table& t, const std::string& path, const std::string& 
   if (!n)
     throw InputError(input_message(path, section_line, section + "." + key, "a number",
                                    "nothing (key missing)"));
-  if (auto v = n->value<double>()) return *v;
-  throw InputError(input_message(path, line_of(*n), section + "." + key, "a number",
-                                 type_name(*n)));
+  const auto v = n->value<double>();
+  if (v && std::isfinite(*v)) return *v;
+  throw InputError(input_message(path, line_of(*n), section + "." + key, "a finite number",
+                                 v ? fmt::format("{}", *v) : type_name(*n)));
 }
 
 std::vector<double> numbers(const toml::table& t, const std::string& path,
@@ -59,10 +61,10 @@ std::vector<double> numbers(const toml::table& t, const std::string& path,
   std::vector<double> out;
   for (std::size_t i = 0; i < arr->size(); ++i) {
     auto v = (*arr)[i].value<double>();
-    if (!v)
+    if (!v || !std::isfinite(*v))
       throw InputError(input_message(path, line_of((*arr)[i]),
-                                     fmt::format("{}.{}[{}]", section, key, i), "a number",
-                                     "another type"));
+                                     fmt::format("{}.{}[{}]", section, key, i), "a finite number",
+                                     v ? fmt::format("{}", *v) : "another type"));
     out.push_back(*v);
   }
   return out;
@@ -72,7 +74,7 @@ std::vector<double> numbers(const toml::table& t, const std::string& path,
 FourierOutline read_fourier_outline(const std::string& path, const std::string& section) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(io::read_input_file(path, io::kMaxInputFileBytes, "a wing outline file (TOML)"), path);
   } catch (const toml::parse_error& e) {
     throw InputError(input_message(path, static_cast<int>(e.source().begin.line), section,
                                    "a readable TOML file", std::string(e.description())));
