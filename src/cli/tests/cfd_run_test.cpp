@@ -79,11 +79,12 @@ TEST(Run, CfdStopsOnSignalWithACheckpointToContinueFrom) {
                  straight = tmp / "flexfly_cfd_straight3";
   for (const auto& d : {stopped, continued, straight}) fs::remove_all(d);
   const std::string quick = " --set cfd.subiterations=3 --set 'cfd.flow_vtk_angles=[]' --set cfd.checkpoint_steps=0";
-  // Signalled once forces.csv holds its header, t = 0 and the first step (at most 60 s of waiting).
+  // Signalled once the growing forces.csv.part holds its header, t = 0 and the first step (at most
+  // 60 s of waiting); the stopped run renames it to forces.csv.
   const std::string forces = (stopped / "forces.csv").string(), rc = (tmp / "flexfly_cfd_stopped.rc").string();
   const std::string script = std::string(FLEXFLY_EXE) + " run --set cfd.end_angle=5" + quick + " --output " +
                              stopped.string() + " > /dev/null 2>&1 & p=$!; n=0; while [ \"$(cat " + forces +
-                             " 2>/dev/null | wc -l)\" -lt 3 ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done; "
+                             ".part 2>/dev/null | wc -l)\" -lt 3 ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done; "
                              "kill -TERM $p; wait $p; echo $? > " + rc;
   const std::string script_file = (tmp / "flexfly_cfd_stop.sh").string();
   std::ofstream(script_file) << script << "\n";
