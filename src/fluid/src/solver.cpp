@@ -233,7 +233,7 @@ void FluidSolver::fail(const std::string& what, int b, int i, int j, int k, int 
   if (!s_.failure_dir.empty()) {
     std::filesystem::create_directories(s_.failure_dir);
     const std::string path = (std::filesystem::path(s_.failure_dir) / "fluid_last_good.chk").string();
-    write_checkpoint_file(path, blocks_, time_, step_, dt_last_, true);
+    write_checkpoint_file(path, blocks_, s_, time_, step_, dt_last_, true);
     where = fmt::format("; last good state (t = {:.6g}, step {}) written to {}", time_, step_, path);
   }
   throw SolverError(fmt::format("fluid: {} at step {} (t = {:.6g}), sub-iteration {}, block '{}' cell (i, j, k) = "
@@ -347,12 +347,12 @@ StepReport FluidSolver::solve_steady(int max_iterations) {
 }
 
 void FluidSolver::write_checkpoint(const std::string& path) const {
-  write_checkpoint_file(path, blocks_, time_, step_, dt_last_, false);
+  write_checkpoint_file(path, blocks_, s_, time_, step_, dt_last_, false);
 }
 
 void FluidSolver::read_checkpoint(const std::string& path) {
   if (!initialised_) throw InputError("fluid: read_checkpoint() before initialise()");
-  read_checkpoint_file(path, blocks_, time_, step_, dt_last_);
+  read_checkpoint_file(path, blocks_, s_, time_, step_, dt_last_);
   fill_all_ghost_nodes(blocks_);
   for (auto& b : blocks_) compute_geometry(b);
   update_sources(time_);

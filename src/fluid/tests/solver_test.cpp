@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "flexfly/core/error.hpp"
 #include "flexfly/fluid/forces.hpp"
@@ -197,6 +199,51 @@ TEST(FluidSolver, RestartReproducesForces) {
   EXPECT_EQ(la.force().y(), lb.force().y());
   EXPECT_EQ(la.power(), lb.power());
  }
+}
+
+// A checkpoint that is damaged, of another grid or of another discretisation is refused with
+// what differs; an intact one of the same case restarts.
+TEST(FluidSolver, CheckpointRefusesDamagedAndForeignFiles) {
+  auto make = [](double reynolds, double height) {
+    FluidSettings s;
+    s.reynolds = reynolds;
+    s.dt = 0.05;
+    s.max_subiterations = 4;
+    auto solver = std::make_unique<FluidSolver>(s);
+    solver->add_block(cartesian_grid(6, 4, 1, Vec3(-1, 0, 0), Vec3(1, height, 0.25)), "plate");
+    for (int d = 0; d < 3; ++d) solver->set_periodic(0, d);
+    solver->initialise([](const Vec3& x) { return State{0, std::sin(x.y()), 0, 0}; });
+    return solver;
+  };
+  const std::string path = tmp("flexfly_fluid_damaged.chk"), bad = tmp("flexfly_fluid_damaged_copy.chk");
+  auto a = make(50, 1);
+  a->step();
+  a->write_checkpoint(path);
+  auto refused = [&](FluidSolver& s, const std::string& file) {
+    try {
+      s.read_checkpoint(file);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused(*make(50, 1), path), "accepted");
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto write_copy = [&](const std::string& b) { std::ofstream(bad, std::ios::binary) << b; };
+  std::string flipped = bytes;
+  flipped[flipped.size() / 2] = char(flipped[flipped.size() / 2] ^ 0x10);
+  write_copy(flipped);
+  EXPECT_NE(refused(*make(50, 1), bad).find("checksum"), std::string::npos);
+  write_copy(bytes.substr(0, bytes.size() - 100));
+  EXPECT_NE(refused(*make(50, 1), bad).find("checksum"), std::string::npos);
+  EXPECT_NE(refused(*make(50, 1.5), path).find("grid differs"), std::string::npos);
+  const std::string re = refused(*make(60, 1), path);
+  EXPECT_NE(re.find("reynolds = 50"), std::string::npos) << re;
+  EXPECT_NE(re.find("60"), std::string::npos) << re;
 }
 
 // The extrapolated first guess 2 q(n) - q(n-1) is O(dt^2) from q(n+1) where q(n) is O(dt):
