@@ -7,13 +7,37 @@
 
 #include "case_model.hpp"
 #include "case_schema.hpp"
+#include "flexfly/core/log.hpp"
 #include "flexfly/core/units.hpp"
 
 namespace flexfly::cli {
 
+namespace {
+// Keys the case sets that the run will not read: a table of another aerodynamic model or of
+// another kinematics type. A warning, not an error: a case may keep them for a later switch.
+void warn_unused_keys(const io::Case& c) {
+  const std::string &aero = c.string("aero"), &type = c.string("kinematics.type");
+  const struct {
+    const char* table;
+    bool used;
+    const char* selector;
+  } tables[] = {{"cfd", aero == "cfd", "aero"},
+                {"revolving", type == "revolving", "kinematics.type"},
+                {"tabulated", type == "tabulated", "kinematics.type"},
+                {"morphing", type == "morphing", "kinematics.type"}};
+  for (const auto& t : tables) {
+    if (t.used) continue;
+    for (const std::string& key : c.given_keys(t.table))
+      log::warn("{}: key '{}' is not used with {} = \"{}\"", c.where(key), key, t.selector, c.string(t.selector));
+  }
+}
+}  // namespace
+
 io::Case load(const std::string& file, const std::vector<std::string>& overrides) {
-  if (file.empty()) return io::load_case(case_schema(), "<default case>", default_case_text, overrides);
-  return io::load_case(case_schema(), file, "", overrides);
+  io::Case c = file.empty() ? io::load_case(case_schema(), "<default case>", default_case_text, overrides)
+                            : io::load_case(case_schema(), file, "", overrides);
+  warn_unused_keys(c);
+  return c;
 }
 
 std::string output_folder(const io::Case& c, const std::string& file, const std::string& cli) {

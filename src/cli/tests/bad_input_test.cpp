@@ -186,6 +186,16 @@ TEST(BadInput, StalePartFilesAreRemoved) {
   EXPECT_TRUE(fs::exists(out / "forces.csv"));
 }
 
+// Keys of a table the run does not read are named in a warning; the run goes on.
+TEST(BadInput, UnusedKeysAreNamed) {
+  const Outcome o = run_flexfly("check --set aero=quasi-steady --set cfd.grid=fine --set cfd.restart=x.chk");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("key 'cfd.grid' is not used with aero = \"quasi-steady\""), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("key 'cfd.restart' is not used"), std::string::npos) << o.output;
+  const Outcome cfd = run_flexfly("check --set cfd.grid=coarse");
+  EXPECT_EQ(cfd.output.find("is not used"), std::string::npos) << cfd.output;
+}
+
 TEST(BadInput, PlotOfADamagedFile) {
   const fs::path binary = write("binary.csv", std::string("t_s,Cv\n\x01\x02\xff,\x00\n", 14));
   expect_refused("plot " + binary.string(), {"binary.csv:2"});

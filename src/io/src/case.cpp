@@ -283,6 +283,14 @@ bool Case::given(const std::string& key) const {
   return it != origin_.end() && it->second != "default";
 }
 
+std::vector<std::string> Case::given_keys(const std::string& table) const {
+  std::vector<std::string> keys;
+  const std::string prefix = table + ".";
+  for (const auto& [key, from] : origin_)
+    if (key.compare(0, prefix.size(), prefix) == 0 && from != "default") keys.push_back(key);
+  return keys;
+}
+
 std::string Case::where(const std::string& key) const {
   const auto it = origin_.find(key);
   return it == origin_.end() ? "default" : it->second;

@@ -41,6 +41,8 @@ TEST(Case, DefaultsAndValues) {
   EXPECT_TRUE(c.given("wing.R"));
   EXPECT_FALSE(c.given("wing.c_m"));
   EXPECT_EQ(c.where("wing.R"), "case.toml:3");
+  EXPECT_EQ(c.given_keys("wing"), std::vector<std::string>{"wing.R"});
+  EXPECT_TRUE(c.given_keys("air").empty());
 }
 
 TEST(Case, IntegerIsAcceptedAsRealAndScalarAsList) {

@@ -24,6 +24,8 @@ public:
 
   // True when the file or an override set the key (false: the default stands).
   bool given(const std::string& key) const;
+  // The keys of a table ("cfd": cfd.dt, cfd.grid, ...) that the file or an override set.
+  std::vector<std::string> given_keys(const std::string& table) const;
   // "case.toml:12", "--set", or "default": where the value came from.
   std::string where(const std::string& key) const;
   // Stop with an InputError about `key`: "<where>: key 'k': expected ..., found ...".
