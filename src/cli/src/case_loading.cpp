@@ -1,5 +1,8 @@
 #include "case_loading.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -38,6 +41,15 @@ io::Case load(const std::string& file, const std::vector<std::string>& overrides
                             : io::load_case(case_schema(), file, "", overrides);
   warn_unused_keys(c);
   return c;
+}
+
+std::string case_title(const io::Case& c) {
+  if (!c.string("title").empty()) return c.string("title");
+  const std::string& type = c.string("kinematics.type");
+  std::string t = type + " " + c.string("wing.planform") + " wing";
+  if (type == "revolving") t += fmt::format(", AoA {} deg", fmt::join(c.reals("revolving.aoa"), ", "));
+  t += c.string("aero") == "cfd" ? fmt::format(", CFD {} grid", c.string("cfd.grid")) : ", quasi-steady";
+  return t;
 }
 
 std::string output_folder(const io::Case& c, const std::string& file, const std::string& cli) {

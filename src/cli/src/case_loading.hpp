@@ -10,6 +10,9 @@ namespace flexfly::cli {
 io::Case load(const std::string& file, const std::vector<std::string>& overrides);
 // The case's output folder: --output if given, else output.folder, else out/<file stem>.
 std::string output_folder(const io::Case& c, const std::string& file, const std::string& cli_output);
+// The case's title, or, where it has none, one made from its keys ("revolving hawkmoth2 wing,
+// AoA 40 deg, CFD coarse grid").
+std::string case_title(const io::Case& c);
 
 // Reference length, velocity and dimensionless groups of a case (as the thesis defines them).
 struct DerivedQuantities {

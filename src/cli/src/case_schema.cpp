@@ -10,14 +10,14 @@ const char* const default_case_text =
     "# The default case: the thesis's rigid revolving hawkmoth wing (chapter 2) at AoA 40 deg,\n"
     "# computed by the fluid solver on the coarse overset grids through the unsteady phase\n"
     "# (0-180 deg). Every other key takes its default (cases/reference.toml).\n"
-    "title = \"revolving hawkmoth wing, AoA 40 deg (thesis ch. 2), CFD coarse grid\"\n"
     "aero = \"cfd\"\n";
 
 namespace {
 
 // One function per group of tables, in the order of cases/reference.toml.
 void add_run_air_and_wing_keys(io::Schema& s) {
-  s.string("title", "", "Free text naming the case; written into the outputs.");
+  s.string("title", "", "Free text naming the case; written into the outputs. Empty: a title made from the keys "
+           "(kinematics, planform, angles of attack, aerodynamic model and grid).");
   s.string("aero", "quasi-steady",
            "Aerodynamic model: quasi-steady blade elements (seconds), or cfd: the fluid solver on "
            "overset grids ([cfd]; the revolving wing).")

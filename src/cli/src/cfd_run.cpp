@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "case_loading.hpp"
 #include "case_model.hpp"
 #include "flexfly/cfd/revolving_output.hpp"
 #include "flexfly/cfd/revolving_wing.hpp"
@@ -85,7 +86,7 @@ nlohmann::json summary_json(const io::Case& c, double aoa_deg, const cfd::Revolv
                             const cfd::RevolvingAverages& avg, const cfd::RevolvingRunCost& cost, bool stopped) {
   const cfd::RevolvingCfdSettings& s = sim.settings();
   nlohmann::json j;
-  j["title"] = c.string("title");
+  j["title"] = case_title(c);
   j["aero"] = "cfd";
   j["aoa_deg"] = aoa_deg;
   j["grid"] = c.string("cfd.grid");

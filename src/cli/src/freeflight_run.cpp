@@ -104,7 +104,7 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
   const std::string dir = output_folder(c, file, output);
   io::prepare_output_folder(dir);
   io::write_file_atomically((std::filesystem::path(dir) / "case.resolved.toml").string(), c.resolved_toml());
-  log::info("run {}: {} (free flight) into {}", c.file(), c.string("title"), dir);
+  log::info("run {}: {} (free flight) into {}", c.file(), case_title(c), dir);
   const coupling::FreeFlightResult r = coupling::run_free_flight(p, wing, dir);
 
   double pitch_dev = 0, com_dev = 0;

@@ -112,7 +112,7 @@ RunSummary run_quasisteady(const io::Case& c, const model::Planform& wing, doubl
     if (swept >= 6 * std::numbers::pi - 1e-9) r.steady = phase_average(ts, 4 * std::numbers::pi, 6 * std::numbers::pi);
   }
   nlohmann::json j;
-  j["title"] = c.string("title");
+  j["title"] = case_title(c);
   j["aero"] = c.string("aero");
   j["kinematics"] = kin->kind();
   j["aoa_deg"] = aoa_deg;

@@ -81,7 +81,7 @@ int run(const RunOptions& o) {
   const std::string dir = output_folder(c, o.file, o.output);
   io::prepare_output_folder(dir);
   io::write_file_atomically((std::filesystem::path(dir) / "case.resolved.toml").string(), c.resolved_toml());
-  log::info("run {}: {} into {}", c.file(), c.string("title"), dir);
+  log::info("run {}: {} into {}", c.file(), case_title(c), dir);
 
   std::vector<RunSummary> runs;
   Progress progress(cfd ? "cfd" : "quasi-steady", static_cast<double>(angles.size()), !cfd);
