@@ -57,6 +57,12 @@ TimeSeries simulate(const model::Kinematics& k, const BladeElementModel& wing,
     s.power_inertial = inertia ? inertial_power(*inertia, pose) : 0.0;
     s.cv = s.vertical_force / qv;
     s.ch = s.axis_torque / qh;
+    // Loads are finite or the run stops here, with the sample named: a NaN would run on into
+    // every average and output.
+    if (!std::isfinite(s.force.sum() + s.torque_base.sum() + s.power_aero + s.power_inertial))
+      throw SolverError(fmt::format("quasi-steady: non-finite loads at sample {} (t = {:.6g} s): force ({}, {}, {}), "
+                                    "aerodynamic power {}; the kinematics give a non-finite pose there",
+                                    ts.samples.size(), t, s.force.x(), s.force.y(), s.force.z(), s.power_aero));
     ts.samples.push_back(s);
   }
   return ts;
