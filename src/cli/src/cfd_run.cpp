@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -136,6 +137,19 @@ void check_cfd_case(const io::Case& c) {
   const std::string& restart = c.string("cfd.restart");
   if (!restart.empty() && !std::filesystem::exists(c.path_of("cfd.restart")))
     c.fail("cfd.restart", "an existing checkpoint file", "'" + c.path_of("cfd.restart") + "' (not found)");
+  // The number of steps the run takes (its samples are kept in memory), from the times of the
+  // two time steps' phases; the time unit is c_m / (Omega R).
+  const model::Planform wing = case_planform(c);
+  const auto rp = std::get<model::RevolvingParams>(case_kinematics(c, c.reals("revolving.aoa").front()));
+  const double t_unit = wing.mean_chord() / (rp.omega * wing.R());
+  const double end = c.real("cfd.end_angle") * kDeg;
+  const double t_switch = model::revolving_time_at_angle(rp, std::min(end, c.real("cfd.dt_after_angle") * kDeg));
+  const double t_end = model::revolving_time_at_angle(rp, end);
+  const double dt = c.real("cfd.dt"), dt_after = c.real("cfd.dt_after") > 0 ? c.real("cfd.dt_after") : dt;
+  const double steps = t_switch / t_unit / dt + (t_end - t_switch) / t_unit / dt_after;
+  if (!(steps <= double(kMaxSteps)))
+    c.fail("cfd.dt", fmt::format("at most {} steps to cfd.end_angle = {} deg", kMaxSteps, c.real("cfd.end_angle")),
+           fmt::format("{:.3g} steps (cfd.dt = {}, cfd.dt_after = {})", steps, dt, c.real("cfd.dt_after")));
 }
 
 RunSummary run_cfd(const io::Case& c, const model::Planform& wing, double aoa_deg, const std::string& dir) {

@@ -97,6 +97,9 @@ TEST(BadInput, StepCountsAndIntegers) {
                  "--set freeflight.steps_per_wingbeat=100000",
                  {"freeflight.steps_per_wingbeat", "steps"});
   expect_refused("check --set aero=cfd --set cfd.checkpoint_steps=4294967296", {"cfd.checkpoint_steps"});
+  expect_refused("check --set cfd.dt=1e-9", {"cfd.dt", "2000000 steps", "cfd.end_angle"});
+  expect_refused("run --set cfd.end_angle=1e8 --output " + out.string(), {"cfd.dt", "steps"});
+  EXPECT_FALSE(fs::exists(out / "case.resolved.toml"));
   expect_refused("check " + kQuick + "--set output.vtk_frames=-1", {"output.vtk_frames"});
 }
 
