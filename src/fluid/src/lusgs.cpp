@@ -44,7 +44,6 @@ void neighbour_row(const Block& b, int d, std::size_t c0, int n, std::ptrdiff_t 
   }
 }
 
-
 // The constants of one LU-SGS solve.
 struct Sweep {
   int ni, nj, nk, nplanes;
