@@ -30,7 +30,11 @@ def main():
     src = sys.argv[1]
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(src) or ".", "forces.png")
     cols = read(src)
-    x_name = "revolution_angle_deg" if "revolution_angle_deg" in cols else "t_s"
+    # Against the revolution angle where the run has one; a flapping run's angle is NaN: time.
+    angle = cols.get("revolution_angle_deg", [])
+    x_name = "revolution_angle_deg" if any(math.isfinite(a) for a in angle) else "t_s"
+    if not any(math.isfinite(v) for v in cols.get(x_name, [])):
+        sys.exit(f"{src}: no finite {x_name} values to plot against")
     coeffs = [c for c in cols if c in ("Cv", "Ch") or c.startswith("C_")]
     if not coeffs:
         sys.exit(f"{src}: no coefficient columns (Cv, Ch, C_...) to plot")

@@ -16,6 +16,7 @@
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
 #include "flexfly/core/units.hpp"
+#include "flexfly/io/output_folder.hpp"
 
 namespace flexfly::capture {
 namespace {
@@ -178,6 +179,7 @@ CLI::App* add_fit(CLI::App& app, FitCommandArgs& a) {
 }
 
 void run_fit_command(FitCommandArgs& a) {
+  io::prepare_output_folder(a.output);  // before the fit: a folder that cannot take the files stops here
   const FitResult r = run_fit(a.fit);
   write_fit_outputs(a.output, r);
   fmt::print("frequency {:.5g} Hz, stroke plane {:.4g} deg, amplitude {:.4g} deg, {} gaps "
@@ -254,6 +256,7 @@ CLI::App* add_synth(CLI::App& app, SynthArgs& a) {
 void run_synth(SynthArgs& a) {
   a.o.origin = parse_pixel_origin(a.origin);
   a.o.hidden_point = a.hidden_point - 1;
+  io::prepare_output_folder(a.output);
   const SynthRecording rec = make_synthetic(a.o);
   write_synthetic(a.output, rec);
   fmt::print("wrote {}/ ({} frames, {} points, {} cameras)\n", a.output, rec.tracks.frames,

@@ -205,4 +205,9 @@ TEST(BadInput, PlotOfADamagedFile) {
   expect_refused("plot /dev/zero", {"/dev/zero", "character device"});
   const fs::path no_coefficients = write("nocoef.csv", "t_s,x\n0,1\n");
   expect_refused("plot " + no_coefficients.string(), {"nocoef.csv", "coefficient columns"});
+  // A flapping run has no revolution angle (NaN): its coefficients are drawn against time.
+  const fs::path flapping = write("flapping.csv", "t_s,revolution_angle_deg,Cv,Ch\n0,NaN,0.1,0.2\n0.1,NaN,0.3,0.1\n");
+  const Outcome o = run_flexfly("plot " + flapping.string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(scratch() / "forces.png")) << o.output;
 }
