@@ -1,6 +1,8 @@
 # coupling/: the time loops that combine solvers: free flight of the beam body with
 # quasi-steady wings and the PD controller; the flexible revolving wing (shell + CFD).
 add_library(flexfly_coupling
+  src/flight_aerodynamics.cpp
+  src/flight_cfd.cpp
   src/free_flight.cpp
   src/free_flight_output.cpp
   src/free_trim.cpp
@@ -23,6 +25,9 @@ flexfly_add_test(NAME coupling_tests SOURCES tests/free_flight_test.cpp
 # The flexible revolving wing's coupled runs on a small grid (a verify-labelled executable: the
 # CFD is too heavy for the sanitizer build's unit tests).
 flexfly_add_test(NAME coupling_fsi_tests SOURCES tests/revolving_fsi_test.cpp
+  LIBS flexfly_coupling LABELS verify)
+# The CFD free flight on coarse grids (verify-labelled, as the FSI runs above).
+flexfly_add_test(NAME coupling_flight_cfd_tests SOURCES tests/flight_cfd_test.cpp
   LIBS flexfly_coupling LABELS verify)
 # Check 6, quick variant (verify_coupling): 20 wingbeats, 40 steps each; the fsi suite's quick rows.
 flexfly_add_test(NAME coupling_verify_tests SOURCES tests/free_flight_verify_test.cpp

@@ -94,7 +94,7 @@ Scales flapping_scales(const model::Planform& wing, const model::Kinematics& k, 
 }
 
 overset::BackgroundSettings flapping_background(const std::vector<PrescribedWingMotion>& wings,
-                                                const std::optional<FixedBody>& body, const FlappingGrid& grid,
+                                                const std::optional<BodyGrid>& body, const FlappingGrid& grid,
                                                 double c, double R) {
   std::vector<overset::Block> covered;
   for (const PrescribedWingMotion& w : wings)
@@ -112,7 +112,7 @@ overset::BackgroundSettings flapping_background(const std::vector<PrescribedWing
 }
 
 FlappingWingsCfd::FlappingWingsCfd(const model::Planform& planform, std::vector<FlappingWing> wings,
-                                   std::optional<FixedBody> body, double rho, double nu,
+                                   std::optional<BodyGrid> body, double rho, double nu,
                                    const FlappingCfdSettings& s, const std::vector<FlappingSample>& earlier)
     : start_(std::chrono::steady_clock::now()),
       wings_(wing_motions(std::move(wings), planform, checked(s))),
@@ -122,7 +122,7 @@ FlappingWingsCfd::FlappingWingsCfd(const model::Planform& planform, std::vector<
       rho_(rho),
       R_(planform.R()),
       period_(wings_.front().period()),
-      flow_(fluid_settings(s_, scales_, time_step() / scales_.time()), overset_settings(s_, true)) {
+      flow_(fluid_settings(s_, scales_, period_ / s_.steps_per_wingbeat / scales_.time()), overset_settings(s_, true)) {
   build_grids();
   flow_.initialise([](const Vec3&) { return fluid::State{0, 0, 0, 0}; });
   if (!s_.restart.empty()) restart(earlier);
@@ -143,8 +143,8 @@ FlappingWingsCfd::FlappingWingsCfd(const model::Planform& planform, std::vector<
 void FlappingWingsCfd::build_grids() {
   using overset::FaceKind;
   const double c = scales_.length;
-  const overset::BackgroundSettings bs = flapping_background(wings_, body_, s_.grid, c, R_);
-  const overset::Block bg = overset::make_background_grid(bs);
+  background_ = flapping_background(wings_, body_, s_.grid, c, R_);
+  const overset::Block bg = overset::make_background_grid(background_);
 
   fluid::BoundaryCondition wall;
   wall.type = fluid::BcType::wall;
@@ -179,8 +179,12 @@ void FlappingWingsCfd::build_grids() {
 }
 
 void FlappingWingsCfd::move_block(double t_solver, int block, std::vector<Vec3>& current) {
+  if (block == body_block_ && !body_nodes_.empty()) {
+    current = body_nodes_;
+    return;
+  }
   const auto it = std::find(wing_blocks_.begin(), wing_blocks_.end(), block);
-  if (it == wing_blocks_.end()) return;  // the body and the background stay
+  if (it == wing_blocks_.end()) return;  // a held body and the background stay
   const int w = int(it - wing_blocks_.begin());
   const double t = t_solver * scales_.time();
   const PrescribedWingMotion& wing = wings_[std::size_t(w)];
@@ -208,6 +212,31 @@ void FlappingWingsCfd::restart(const std::vector<FlappingSample>& earlier) {
   const double t = solver().time() * scales_.time();
   for (const FlappingSample& e : earlier)
     if (e.t < t - 1e-9 * period_) history_.push_back(e);
+}
+
+void FlappingWingsCfd::set_body(std::vector<Vec3> nodes, const Mat3& frame, const Vec3& origin) {
+  if (!body_) throw InputError("cfd: set_body without a body grid");
+  if (nodes.size() != body_->grid.x.size())
+    throw InputError(fmt::format("cfd: the body grid has {} nodes, set_body gives {}", body_->grid.x.size(),
+                                 nodes.size()));
+  for (Vec3& p : nodes) p /= scales_.length;
+  body_nodes_ = std::move(nodes);
+  body_->frame = frame;
+  body_->origin = origin;
+}
+
+void FlappingWingsCfd::set_time_step(double seconds) {
+  if (!(seconds > 0)) throw InputError(fmt::format("cfd: the time step must be > 0 (found {} s)", seconds));
+  const double dt = seconds / scales_.time();
+  if (dt != solver().settings().dt) flow_.solver().set_time_step(dt);
+}
+
+fluid::WallFaceForces FlappingWingsCfd::body_face_forces() const {
+  if (!body_) throw InputError("cfd: body_face_forces without a body grid");
+  fluid::WallFaceForces f = fluid::wall_face_forces(solver(), body_block_, fluid::jmin);
+  for (Vec3& x : f.force) x *= scales_.force();
+  for (Vec3& x : f.centre) x *= scales_.length;
+  return f;
 }
 
 bool FlappingWingsCfd::finished() const { return latest().t >= s_.wingbeats * period_ - 1e-9 * period_; }

@@ -194,7 +194,7 @@ std::vector<CheckResult> symmetry_rows(bool full) {
   bg.points_around = 17;
   bg.points_normal = 9;
   bg.points_axial = 17;
-  FixedBody body;
+  BodyGrid body;
   body.grid = overset::make_body_grid(model::make_body(), bg);
   FlappingWingsCfd sim(check_planform(), std::move(wings), body, 1.225, 1.5e-5, s);
   while (!sim.finished()) sim.step();

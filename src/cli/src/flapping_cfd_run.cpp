@@ -84,10 +84,10 @@ std::vector<cfd::FlappingWing> case_flapping_wings(const io::Case& c) {
   return wings;
 }
 
-std::optional<cfd::FixedBody> case_fixed_body(const io::Case& c) {
+std::optional<cfd::BodyGrid> case_body_grid(const io::Case& c) {
   if (!c.boolean("cfd.body")) return std::nullopt;
   const model::BodyModel body = case_body(c);
-  cfd::FixedBody b;
+  cfd::BodyGrid b;
   b.frame = rot_y(-c.real("cfd.body_pitch") * kDeg);  // nose up
   b.grid = overset::make_body_grid(body);
   overset::transform(b.grid, b.frame, Vec3::Zero());
@@ -115,7 +115,7 @@ std::size_t flapping_cfd_background_cells(const io::Case& c) {
   for (cfd::FlappingWing& w : case_flapping_wings(c))
     wings.emplace_back(std::move(w), g, wing, s.deformation, wing.mean_chord());
   return overset::make_background_grid(
-             cfd::flapping_background(wings, case_fixed_body(c), s.grid, wing.mean_chord(), wing.R()))
+             cfd::flapping_background(wings, case_body_grid(c), s.grid, wing.mean_chord(), wing.R()))
       .cells();
 }
 
@@ -195,7 +195,7 @@ RunSummary run_flapping_cfd(const io::Case& c, const model::Planform& wing, cons
   for (const auto& w : wings) names.push_back(w.name);
   std::vector<cfd::FlappingSample> earlier;
   if (!s.restart.empty()) earlier = cfd::read_earlier_flapping_samples(s.restart, names);
-  cfd::FlappingWingsCfd sim(wing, std::move(wings), case_fixed_body(c), c.real("air.rho"), c.real("air.nu"), s,
+  cfd::FlappingWingsCfd sim(wing, std::move(wings), case_body_grid(c), c.real("air.rho"), c.real("air.nu"), s,
                             earlier);
   const auto observers = flapping_observers(c, dir, sim, std::move(earlier));
   const StopOnSignal stop;

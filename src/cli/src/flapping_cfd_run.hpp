@@ -24,7 +24,7 @@ std::vector<cfd::FlappingWing> case_flapping_wings(const io::Case& c);
 
 // The fixed body of cfd.body (none without it): its grid pitched by cfd.body_pitch about the
 // thorax centre at the origin, its moment about its centre of mass.
-std::optional<cfd::FixedBody> case_fixed_body(const io::Case& c);
+std::optional<cfd::BodyGrid> case_body_grid(const io::Case& c);
 
 // Steps and the cells of the grids (generated, not assembled).
 double flapping_cfd_step_count(const io::Case& c);

@@ -53,24 +53,6 @@ namespace {
 
 using namespace detail;
 
-// Predicted state at t(n+1) of the body point that carries a wing (Piperno & Farhat's
-// predictor), from the body's rigid motion and the wing-base node's position and triad. The
-// rigid motion, not the node's own velocity and acceleration, carries the wing: the light
-// wing-base node on its stiff link has local modes far above the flight motion, and feeding
-// their accelerations to the wing's inertial reaction couples a 1e-8 kg m^2 wing explicitly to
-// a 1e-11 kg m^2 node (unstable).
-BaseState predict(const beam::NodeState& n, const beam::RigidMotion& rm, double h) {
-  BaseState b;
-  const Vec3 v = rm.point_velocity(n.x), a = rm.point_acceleration(n.x);
-  b.x = n.x + h * v + 0.5 * h * h * a;
-  b.v = v + h * a;
-  b.a = a;
-  b.R = exp_so3(h * rm.omega + 0.5 * h * h * rm.alpha) * n.R;
-  b.omega = rm.omega + h * rm.alpha;
-  b.alpha = rm.alpha;
-  return b;
-}
-
 // Sets the rigid-body velocity (CoM velocity v, angular velocity w) on every node.
 void release_with_periodic_velocity(const beam::Model& m, beam::State& s, const Vec3& v,
                                     const Vec3& w) {
@@ -127,7 +109,8 @@ BeatKinematics first_wingbeat(const FreeFlightParams& P, const BeatKinematics& b
 
 }  // namespace
 
-FreeFlight::FreeFlight(const FreeFlightParams& P, const model::Planform& planform)
+FreeFlight::FreeFlight(const FreeFlightParams& P, const model::Planform& planform,
+                       std::unique_ptr<FlightAerodynamics> aerodynamics)
     : P_(checked(P)),
       S_(make_setup(P_, planform)),
       dyn_(S_.body.model, P_.dynamics),
@@ -138,17 +121,18 @@ FreeFlight::FreeFlight(const FreeFlightParams& P, const model::Planform& planfor
           beam::PdTarget{res_.com0.x() + P_.target_dx, res_.com0.z() + P_.target_dz,
                          std::isnan(P_.target_pitch) ? res_.thoracic0 : P_.target_pitch},
           P_.limits),
-      previous_(beam::Loads::none(S_.body.model.nodes.size())) {}
+      previous_(beam::Loads::none(S_.body.model.nodes.size())),
+      aero_(aerodynamics ? std::move(aerodynamics) : std::make_unique<QuasiSteadyFlight>(planform, P_.aero)) {}
 
 // One step of the staggered coupling (Fig. 4.6).
 void FreeFlight::step() {
   if (i_ == 0 || wingbeat_ended()) begin_wingbeat();
   ++i_;
-  Vec3 fa, ma;
-  const beam::Loads loads = wing_loads(i_ * h_, fa, ma);  // (1) predicted body, (2) wings placed, (3) loads
-  advance_body(loads);                                      // (4) the body's step
+  Vec3 fa, ma, mb;
+  const beam::Loads loads = wing_loads(i_ * h_, fa, ma, mb);  // (1) predicted body, (2) wings placed, (3) loads
+  advance_body(loads);                                          // (4) the body's step
   previous_ = loads;
-  record_step(fa, ma);
+  record_step(fa, ma, mb);
   if (wingbeat_ended()) end_wingbeat();
 }
 
@@ -156,8 +140,10 @@ void FreeFlight::begin_wingbeat() {
   i_ = 0;
   tethered_ = beat_ < P_.tethered_wingbeats;
   h_ = 1 / current_.frequency / P_.steps_per_wingbeat;
-  kin_ = {model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::left)),
-          model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::right))};
+  kin_ = {std::shared_ptr<const model::Kinematics>(
+              model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::left))),
+          std::shared_ptr<const model::Kinematics>(
+              model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::right)))};
   avg_.reset();
   rec_ = WingbeatRecord{};
   rec_.index = beat_;
@@ -171,34 +157,61 @@ void FreeFlight::begin_wingbeat() {
   abdominal_sum_ = 0;
 }
 
-// The wings' aerodynamic loads and inertial reactions on the wing-base nodes, with the wings
-// placed on the body predicted at t(n+1) (held in place while tethered); `aero_force` and
-// `aero_moment` (about the CoM) are the wings' aerodynamic share.
-beam::Loads FreeFlight::wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment) {
+// The wings' aerodynamic loads and inertial reactions on the wing-base nodes and the body's own
+// aerodynamic loads on its nodes, with the wings placed on the body predicted at t(n+1) (held in
+// place while tethered); `aero_force` and `aero_moment` (about the CoM) are the aerodynamic
+// share, `body_moment` the body's own part of it.
+beam::Loads FreeFlight::wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment, Vec3& body_moment) {
   const beam::State& s = S_.s;
   beam::Loads loads = beam::Loads::none(S_.body.model.nodes.size());
   loads.gravity = P_.gravity;
-  std::array<beam::WingBaseLoad, 2> wl;
   const Vec3 c = beam::centre_of_mass(S_.body.model, s);
   const beam::RigidMotion rm = beam::rigid_motion(S_.body.model, s, previous_);
   log::debug("free flight step {}: t {:.5f} s, pitch {:.2f} deg, omega ({:.2f}, {:.2f}, {:.2f}) rad/s, alpha_y {:.1f}",
              s.step + 1, s.time + h_, beam::thoracic_angle(S_.body, s) / kDeg, rm.omega.x(),
              rm.omega.y(), rm.omega.z(), rm.alpha.y());
+  FlightStep st;
+  st.t = s.time;
+  st.h = h_;
+  st.tethered = tethered_;
+  st.body = &S_.body;
+  st.state = &s;
+  if (!tethered_) st.motion = rm;
+  std::array<BaseState, 2> base;
+  std::array<beam::WingBaseLoad, 2> inertial;
+  for (int side = 0; side < 2; ++side) {
+    const beam::NodeState& node = s.nodes[S_.body.wing_base[side]];
+    WingOnBody& w = st.wings[side];
+    w.kinematics = kin_[side];
+    w.wingbeat_start = rec_.t0;
+    w.base_start = tethered_ ? held_base(node) : base_start(node, rm);
+    base[side] = advance(w.base_start, h_);
+    w.pose = wing_pose(*kin_[side], t_local, base[side]);
+    inertial[side] = wing_inertial_load(w.pose, base[side], S_.wi, P_.gravity);
+    poses_[side] = w.pose;
+  }
+  const FlightAeroLoads aero = aero_->loads(st);
+  std::array<beam::WingBaseLoad, 2> wl;
   aero_force = Vec3::Zero();
   aero_moment = Vec3::Zero();
   for (int side = 0; side < 2; ++side) {
-    const beam::NodeState& node = s.nodes[S_.body.wing_base[side]];
-    const BaseState b = tethered_ ? BaseState{node.x, Vec3::Zero(), Vec3::Zero(), node.R, Vec3::Zero(), Vec3::Zero()}
-                                  : predict(node, rm, h_);
-    const WingResult w = evaluate_wing(*kin_[side], t_local, b, *S_.qs, S_.wi, P_.gravity);
+    const BaseState& b = base[side];
+    const beam::WingBaseLoad& a = aero.wings[side];
     const Mat3 JL = b.R * S_.lumped[side] * b.R.transpose();
-    wl[side].force = w.aero.force + w.inertial.force;
-    wl[side].moment = w.aero.moment + w.inertial.moment + JL * b.alpha + b.omega.cross(JL * b.omega);
-    poses_[side] = w.pose;
-    aero_force += w.aero.force;
-    aero_moment += (b.x - c).cross(w.aero.force) + w.aero.moment;
+    wl[side].force = a.force + inertial[side].force;
+    wl[side].moment = a.moment + inertial[side].moment + JL * b.alpha + b.omega.cross(JL * b.omega);
+    aero_force += a.force;
+    aero_moment += (b.x - c).cross(a.force) + a.moment;
   }
   beam::add_wing_loads(loads, S_.body, wl);
+  body_moment = Vec3::Zero();
+  for (std::size_t k = 0; k < aero.body_force.size(); ++k) {
+    loads.force[k] += aero.body_force[k];
+    loads.moment[k] += aero.body_moment[k];
+    aero_force += aero.body_force[k];
+    body_moment += (s.nodes[k].x - c).cross(aero.body_force[k]) + aero.body_moment[k];
+  }
+  aero_moment += body_moment;
   return loads;
 }
 
@@ -226,7 +239,7 @@ void FreeFlight::advance_body(const beam::Loads& loads) {
   dyn_.step(s, h_, loads);
 }
 
-void FreeFlight::record_step(const Vec3& aero_force, const Vec3& aero_moment) {
+void FreeFlight::record_step(const Vec3& aero_force, const Vec3& aero_moment, const Vec3& body_moment) {
   const int n = P_.steps_per_wingbeat;
   StepRecord sr;
   sr.t = S_.s.time;
@@ -234,10 +247,13 @@ void FreeFlight::record_step(const Vec3& aero_force, const Vec3& aero_moment) {
   sr.thoracic_angle = beam::thoracic_angle(S_.body, S_.s);
   sr.abdominal_angle = beam::abdominal_angle(S_.body, S_.s);
   sr.aero_force = aero_force;
+  sr.aero_moment = aero_moment;
+  sr.body_aero_moment = body_moment;
   res_.steps.push_back(sr);
   avg_.add(beam::FlightSample{sr.t, sr.com, sr.thoracic_angle});
   rec_.mean_aero_force += aero_force / n;
   rec_.mean_aero_moment += aero_moment / n;
+  rec_.mean_body_aero_moment += body_moment / n;
   abdominal_sum_ += sr.abdominal_angle / n;
 }
 
@@ -263,8 +279,8 @@ void FreeFlight::end_wingbeat() {
 }
 
 FreeFlightResult run_free_flight(const FreeFlightParams& params, const model::Planform& planform,
-                                 const std::string& output_dir) {
-  FreeFlight sim(params, planform);
+                                 const std::string& output_dir, std::unique_ptr<FlightAerodynamics> aerodynamics) {
+  FreeFlight sim(params, planform, std::move(aerodynamics));
   run_simulation(sim, output_dir.empty() ? Observers<FreeFlight>{} : free_flight_observers(output_dir, planform));
   return sim.result();
 }

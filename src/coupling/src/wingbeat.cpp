@@ -25,9 +25,30 @@ model::FlappingParams flapping(const model::FlappingParams& base, const BeatKine
   return p;
 }
 
-WingResult evaluate_wing(const model::Kinematics& kin, double t_local, const BaseState& b,
-                         const quasisteady::BladeElementModel& qs,
-                         const quasisteady::WingInertia& wi, const Vec3& g) {
+BaseState advance(const BaseState& start, double tau) {
+  BaseState b;
+  b.x = start.x + tau * start.v + 0.5 * tau * tau * start.a;
+  b.v = start.v + tau * start.a;
+  b.a = start.a;
+  b.R = exp_so3(tau * start.omega + 0.5 * tau * tau * start.alpha) * start.R;
+  b.omega = start.omega + tau * start.alpha;
+  b.alpha = start.alpha;
+  return b;
+}
+
+// The rigid motion, not the node's own velocity and acceleration, carries the wing: the light
+// wing-base node on its stiff link has local modes far above the flight motion, and feeding
+// their accelerations to the wing's inertial reaction couples a 1e-8 kg m^2 wing explicitly to
+// a 1e-11 kg m^2 node (unstable).
+BaseState base_start(const beam::NodeState& n, const beam::RigidMotion& rm) {
+  return BaseState{n.x, rm.point_velocity(n.x), rm.point_acceleration(n.x), n.R, rm.omega, rm.alpha};
+}
+
+BaseState held_base(const beam::NodeState& n) {
+  return BaseState{n.x, Vec3::Zero(), Vec3::Zero(), n.R, Vec3::Zero(), Vec3::Zero()};
+}
+
+Pose wing_pose(const model::Kinematics& kin, double t_local, const BaseState& b) {
   const Pose k = kin.pose(t_local);
   Pose p;
   p.rotation = b.R * k.rotation;
@@ -37,11 +58,11 @@ WingResult evaluate_wing(const model::Kinematics& kin, double t_local, const Bas
   const Vec3 wk = b.R * k.omega;
   p.omega = b.omega + wk;
   p.alpha = b.alpha + b.R * k.alpha + b.omega.cross(wk);
-  WingResult out;
-  out.pose = p;
-  const quasisteady::WingLoads l = qs.loads(p);
-  out.aero.force = l.force;
-  out.aero.moment = l.torque_base;
+  return p;
+}
+
+beam::WingBaseLoad wing_inertial_load(const Pose& p, const BaseState& b, const quasisteady::WingInertia& wi,
+                                      const Vec3& g) {
   beam::WingMotion m;
   m.mass = wi.mass;
   m.com_offset = p.rotation * wi.com;
@@ -50,7 +71,18 @@ WingResult evaluate_wing(const model::Kinematics& kin, double t_local, const Bas
   m.inertia = p.rotation * wi.inertia_com * p.rotation.transpose();
   m.omega = p.omega;
   m.alpha = p.alpha;
-  out.inertial = beam::wing_inertial_reaction(m, b.a, g);
+  return beam::wing_inertial_reaction(m, b.a, g);
+}
+
+WingResult evaluate_wing(const model::Kinematics& kin, double t_local, const BaseState& b,
+                         const quasisteady::BladeElementModel& qs,
+                         const quasisteady::WingInertia& wi, const Vec3& g) {
+  WingResult out;
+  out.pose = wing_pose(kin, t_local, b);
+  const quasisteady::WingLoads l = qs.loads(out.pose);
+  out.aero.force = l.force;
+  out.aero.moment = l.torque_base;
+  out.inertial = wing_inertial_load(out.pose, b, wi, g);
   return out;
 }
 

@@ -23,6 +23,7 @@
 #include "flexfly/cfd/wing_motion.hpp"
 #include "flexfly/core/scales.hpp"
 #include "flexfly/fluid/block.hpp"
+#include "flexfly/fluid/forces.hpp"
 #include "flexfly/model/kinematics.hpp"
 #include "flexfly/model/planform.hpp"
 #include "flexfly/overset/background_grid.hpp"
@@ -33,10 +34,10 @@
 
 namespace flexfly::cfd {
 
-// A body held fixed: its grid (global coordinates, metres; wall jmin, periodic i), the body
-// frame (body axes in global components, columns x_b, y_b, z_b) and the point the body's moment
-// is taken about.
-struct FixedBody {
+// The body: its grid (global coordinates, metres; wall jmin, periodic i), the body frame (body
+// axes in global components, columns x_b, y_b, z_b) and the point the body's moment is taken
+// about. Held fixed, or moved and bent by FlappingWingsCfd::set_body (a free flight).
+struct BodyGrid {
   overset::Block grid;
   Mat3 frame = Mat3::Identity();
   Vec3 origin = Vec3::Zero();
@@ -74,7 +75,7 @@ struct FlappingSample {
   double t = 0;                   // s
   double phase = 0;               // t / T
   std::vector<WingLoads> wings;   // in the order of the wings
-  Vec3 body_force = Vec3::Zero(), body_moment = Vec3::Zero();  // about FixedBody::origin
+  Vec3 body_force = Vec3::Zero(), body_moment = Vec3::Zero();  // about the body's origin
   int subiterations = 0;          // 0 for the sample of the initial (or restart) state
   double residual = 0;
   double min_volume_ratio = 1;    // smallest deformed / reference cell volume of the morphing grids
@@ -95,14 +96,14 @@ Scales flapping_scales(const model::Planform& wing, const model::Kinematics& k, 
 // the wings over a wingbeat (every T/36, the deformation included) and the body, grown by the
 // margin, `core_depth` R further down. `c`: c_m, `R`: wing length (m).
 overset::BackgroundSettings flapping_background(const std::vector<PrescribedWingMotion>& wings,
-                                                const std::optional<FixedBody>& body, const FlappingGrid& grid,
+                                                const std::optional<BodyGrid>& body, const FlappingGrid& grid,
                                                 double c, double R);
 
 class FlappingWingsCfd {
 public:
   // `earlier`: samples of the run a restart continues (kept in history() before the
   // checkpoint's time, so that wingbeat means can span the restart).
-  FlappingWingsCfd(const model::Planform& planform, std::vector<FlappingWing> wings, std::optional<FixedBody> body,
+  FlappingWingsCfd(const model::Planform& planform, std::vector<FlappingWing> wings, std::optional<BodyGrid> body,
                    double rho, double nu, const FlappingCfdSettings& settings,
                    const std::vector<FlappingSample>& earlier = {});
   FlappingWingsCfd(const FlappingWingsCfd&) = delete;  // the grid motion refers to this object
@@ -113,16 +114,31 @@ public:
   // velocities, the assembly redone, the fluid's dual-time sub-iterations, the loads sampled.
   void step();
 
+  // A free flight moves the grids from outside between steps: the wings through their
+  // kinematics (a wing carried by a moving body), the body with set_body(): its grid's nodes
+  // (global, metres, the layout of BodyGrid::grid), frame and origin at the end of the next
+  // step. Its wall then moves with its grid (no-slip at the grid's BDF velocity). Throws
+  // InputError without a body or for a wrong node count.
+  void set_body(std::vector<Vec3> nodes, const Mat3& frame, const Vec3& origin);
+  // The physical time step of the steps to come (s): BDF2 on a variable step, the ratio to the
+  // last step below 2.414. The wingbeat period of a controlled flight changes per wingbeat.
+  void set_time_step(double seconds);
+  // The fluid's force on each wall face of the body (N, global) with the face centres (m):
+  // the face loads that wall_loads sums, for a load transfer to the body's structure.
+  fluid::WallFaceForces body_face_forces() const;
+  // The background's uniform core (m, global): where the wings may move at the core's spacing.
+  const overset::BackgroundSettings& background() const { return background_; }
+
   const std::vector<FlappingSample>& history() const { return history_; }
   const FlappingSample& latest() const { return history_.back(); }
   const std::vector<PrescribedWingMotion>& wings() const { return wings_; }
-  const std::optional<FixedBody>& body() const { return body_; }
+  const std::optional<BodyGrid>& body() const { return body_; }
   int wing_block(int w) const { return wing_blocks_.at(std::size_t(w)); }
   int body_block() const { return body_block_; }  // -1 without a body
   Mat3 body_frame() const { return body_ ? body_->frame : Mat3::Identity(); }
   int background_block() const { return background_block_; }
   double period() const { return period_; }       // s
-  double time_step() const { return period_ / s_.steps_per_wingbeat; }  // s
+  double time_step() const { return solver().settings().dt * scales_.time(); }  // s, of the next step
   const fluid::FluidSolver& solver() const { return flow_.solver(); }
   const OversetFlow& flow() const { return flow_; }
   const Scales& scales() const { return scales_; }
@@ -141,8 +157,10 @@ private:
 
   std::chrono::steady_clock::time_point start_;
   std::vector<PrescribedWingMotion> wings_;
-  std::optional<FixedBody> body_;
+  std::optional<BodyGrid> body_;
+  std::vector<Vec3> body_nodes_;  // set_body's nodes (solver units); empty: the body stays
   FlappingCfdSettings s_;
+  overset::BackgroundSettings background_;
   Scales scales_;
   double rho_ = 0, R_ = 0, period_ = 0;
   OversetFlow flow_;

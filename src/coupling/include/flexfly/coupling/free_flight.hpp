@@ -8,6 +8,7 @@
 
 #include "flexfly/beam/dynamics.hpp"
 #include "flexfly/beam/pd_controller.hpp"
+#include "flexfly/coupling/flight_aerodynamics.hpp"
 #include "flexfly/coupling/free_flight_params.hpp"
 #include "flexfly/coupling/wingbeat.hpp"
 #include "flexfly/model/kinematics.hpp"
@@ -19,7 +20,9 @@ struct StepRecord {
   double t = 0;
   Vec3 com = Vec3::Zero();
   double thoracic_angle = 0, abdominal_angle = 0;  // rad
-  Vec3 aero_force = Vec3::Zero();                  // both wings, N
+  Vec3 aero_force = Vec3::Zero();                  // wings and body, N
+  Vec3 aero_moment = Vec3::Zero();                 // wings and body, about the CoM, N m
+  Vec3 body_aero_moment = Vec3::Zero();            // the body's own share of it
 };
 
 struct WingbeatRecord {
@@ -28,7 +31,8 @@ struct WingbeatRecord {
   double t0 = 0, t1 = 0;
   double frequency = 0, stroke_plane = 0, positional_offset = 0, feathering_offset = 0;
   Vec3 mean_aero_force = Vec3::Zero();   // N
-  Vec3 mean_aero_moment = Vec3::Zero();  // about the CoM, N m
+  Vec3 mean_aero_moment = Vec3::Zero();       // wings and body, about the CoM, N m
+  Vec3 mean_body_aero_moment = Vec3::Zero();  // the body's own share of it
   Vec3 mean_com = Vec3::Zero();
   double mean_thoracic_angle = 0, mean_abdominal_angle = 0;
 };
@@ -49,9 +53,11 @@ struct FreeFlightResult {
 // (free_flight_output.hpp).
 class FreeFlight {
 public:
-  // `planform`: the wing (wing frame, R and c_m already scaled). Throws InputError for bad
-  // parameters and SolverError (naming step and time) when the body solver fails.
-  FreeFlight(const FreeFlightParams& params, const model::Planform& planform);
+  // `planform`: the wing (wing frame, R and c_m already scaled); `aerodynamics`: the loads of
+  // the air (flight_aerodynamics.hpp; null: the quasi-steady model of params.aero). Throws
+  // InputError for bad parameters and SolverError (naming step and time) when a solver fails.
+  FreeFlight(const FreeFlightParams& params, const model::Planform& planform,
+             std::unique_ptr<FlightAerodynamics> aerodynamics = nullptr);
   FreeFlight(const FreeFlight&) = delete;
   FreeFlight& operator=(const FreeFlight&) = delete;
 
@@ -65,13 +71,14 @@ public:
   const StepRecord& latest() const { return res_.steps.back(); }
   const std::array<Pose, 2>& wing_poses() const { return poses_; }  // left, right, at the last step
   int step_in_wingbeat() const { return i_; }                      // 1 .. steps_per_wingbeat
+  const FlightAerodynamics& aerodynamics() const { return *aero_; }
   bool wingbeat_ended() const { return i_ == P_.steps_per_wingbeat; }
 
 private:
   void begin_wingbeat();
-  beam::Loads wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment);
+  beam::Loads wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment, Vec3& body_moment);
   void advance_body(const beam::Loads& loads);
-  void record_step(const Vec3& aero_force, const Vec3& aero_moment);
+  void record_step(const Vec3& aero_force, const Vec3& aero_moment, const Vec3& body_moment);
   void end_wingbeat();
 
   FreeFlightParams P_;
@@ -84,12 +91,13 @@ private:
   int beat_ = 0, i_ = 0;
   bool tethered_ = false;
   double h_ = 0;
-  std::array<std::unique_ptr<model::Kinematics>, 2> kin_;
+  std::array<std::shared_ptr<const model::Kinematics>, 2> kin_;
   beam::PeriodAverager avg_;
   WingbeatRecord rec_;
   double abdominal_sum_ = 0;
   std::array<Pose, 2> poses_;
   beam::Loads previous_;
+  std::unique_ptr<FlightAerodynamics> aero_;
   // The release after the tethered wingbeats (FreeFlightParams::periodic_release).
   bool released_ = false;
   Vec3 rate_v_ = Vec3::Zero(), rate_w_ = Vec3::Zero(), mean_v_ = Vec3::Zero(), mean_w_ = Vec3::Zero();
@@ -99,7 +107,8 @@ private:
 // Runs the case to its end; with `output_dir`, the observers of free_flight_output.hpp write
 // there. Throws as FreeFlight does.
 FreeFlightResult run_free_flight(const FreeFlightParams& params, const model::Planform& planform,
-                                 const std::string& output_dir = "");
+                                 const std::string& output_dir = "",
+                                 std::unique_ptr<FlightAerodynamics> aerodynamics = nullptr);
 
 // The Table 4.1 hawkmoth wing: data/hawkmoth_wing.toml section "hawkmoth2" scaled to
 // R = 48.8 mm, c_m = 18.6 mm.

@@ -4,6 +4,7 @@
 #include <array>
 #include <memory>
 
+#include "flexfly/beam/measures.hpp"
 #include "flexfly/beam/wing_loads.hpp"
 #include "flexfly/coupling/free_flight_params.hpp"
 #include "flexfly/model/kinematics.hpp"
@@ -27,6 +28,22 @@ struct BaseState {
   Mat3 R;
   Vec3 omega, alpha;
 };
+
+// The base's motion over a step (Piperno & Farhat's predictor): from its state at t(n), the
+// state tau later with constant accelerations, x + tau v + tau^2/2 a and R turned by
+// exp(tau omega + tau^2/2 alpha). advance(start, h) is the body point predicted at t(n+1).
+BaseState advance(const BaseState& start, double tau);
+// The start of that motion for the body point at node n, carried by the body's rigid motion.
+BaseState base_start(const beam::NodeState& n, const beam::RigidMotion& rm);
+// The start of a held (tethered) base: at rest at node n.
+BaseState held_base(const beam::NodeState& n);
+
+// The wing's pose on the base: the kinematics' pose at t_local turned by the base (the
+// kinematics' frame turns with the body), at the base's position.
+Pose wing_pose(const model::Kinematics& kin, double t_local, const BaseState& b);
+// The wing's inertial reaction on its base (gravity included) in pose p on base b.
+beam::WingBaseLoad wing_inertial_load(const Pose& p, const BaseState& b, const quasisteady::WingInertia& wi,
+                                      const Vec3& g);
 
 struct WingResult {
   beam::WingBaseLoad aero, inertial;

@@ -1,0 +1,210 @@
+#include "flexfly/coupling/flight_cfd.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "flexfly/core/error.hpp"
+#include "flexfly/core/log.hpp"
+#include "flexfly/core/rotation.hpp"
+
+namespace flexfly::coupling {
+
+void CarriedKinematics::set(std::shared_ptr<const model::Kinematics> wingbeat, double wingbeat_start,
+                            const detail::BaseState& base, double t_n) {
+  k_ = std::move(wingbeat);
+  t0_ = wingbeat_start;
+  base_ = base;
+  tn_ = t_n;
+}
+
+Pose CarriedKinematics::pose(double t) const {
+  return detail::wing_pose(*k_, t - t0_, detail::advance(base_, t - tn_));
+}
+model::StrokeAngles CarriedKinematics::angles(double t) const { return k_->angles(t - t0_); }
+double CarriedKinematics::period() const { return k_->period(); }
+double CarriedKinematics::end_time() const { return k_->end_time(); }
+std::string CarriedKinematics::kind() const { return "carried " + k_->kind(); }
+
+model::BodyModel flight_body_model(const beam::HawkmothBodyParams& p) {
+  model::BodyParams b;
+  b.head = {"head", p.head_mass, p.head_length, 2 * p.head_radius};
+  b.thorax = {"thorax", p.thorax_mass, p.thorax_length, 2 * p.thorax_radius};
+  b.abdomen = {"abdomen", p.abdomen_mass, p.joint_length + p.abdomen_length, 2 * p.abdomen_radius};
+  b.wing_mass = p.wing_mass;
+  return model::make_body(b);
+}
+
+namespace {
+
+// The axis nodes 0 .. abdomen_tip, their arc coordinates from the head's front (chords of the
+// body as built) and their section frames as built.
+struct AxisReference {
+  std::vector<double> s;
+  std::vector<Mat3> frame;
+  double thorax_centre = 0;
+};
+
+AxisReference axis_reference(const beam::HawkmothBody& body) {
+  const beam::HawkmothBodyParams& p = body.params;
+  const std::vector<beam::Node>& nodes = body.model.nodes;
+  const int pivot = body.model.elements[std::size_t(body.joint_elements[1])].j;  // first flexed node
+  AxisReference a;
+  double s = 0;
+  for (int k = 0; k <= body.abdomen_tip; ++k) {
+    if (k > 0) s += (nodes[std::size_t(k)].position - nodes[std::size_t(k - 1)].position).norm();
+    a.s.push_back(s);
+    a.frame.push_back(k >= pivot ? body.body_rotation * rot_y(p.abdominal_flexion) : body.body_rotation);
+  }
+  a.thorax_centre = p.head_length + 0.5 * p.thorax_length;
+  return a;
+}
+
+}  // namespace
+
+overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::vector<beam::NodeState>& nodes) {
+  const AxisReference ref = axis_reference(body);
+  const std::size_t n = ref.s.size();
+  if (nodes.size() < n)
+    throw InputError(fmt::format("beam centreline: {} nodes, the axis has {}", nodes.size(), n));
+  std::vector<Vec3> x(n);
+  std::vector<Mat3> G(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = nodes[k].x;
+    G[k] = nodes[k].R * ref.frame[k];
+  }
+  return [ref, x, G](double xb) {
+    const double s = ref.thorax_centre - xb;
+    overset::CentrelinePoint c;
+    const std::size_t last = ref.s.size() - 1;
+    if (s <= 0) {
+      c.frame = G[0];
+      c.position = x[0] + G[0] * Vec3(-s, 0, 0);
+    } else if (s >= ref.s[last]) {
+      c.frame = G[last];
+      c.position = x[last] + G[last] * Vec3(ref.s[last] - s, 0, 0);
+    } else {
+      const std::size_t a = std::size_t(std::upper_bound(ref.s.begin(), ref.s.end(), s) - ref.s.begin()) - 1;
+      const double tau = (s - ref.s[a]) / (ref.s[a + 1] - ref.s[a]);
+      c.position = (1 - tau) * x[a] + tau * x[a + 1];
+      c.frame = G[a] * exp_so3(tau * log_so3(G[a].transpose() * G[a + 1]));
+    }
+    return c;
+  };
+}
+
+FlightCfd::FlightCfd(const model::Planform& planform, double wing_mass, const FlightCfdSettings& settings)
+    : planform_(planform), wing_mass_(wing_mass), s_(settings) {
+  if (!s_.cfd.restart.empty())
+    throw InputError("free flight: a CFD free flight cannot restart from a checkpoint (cfd.restart)");
+  for (auto& c : carried_) c = std::make_shared<CarriedKinematics>();
+}
+
+void FlightCfd::start(const FlightStep& step) {
+  body_ = step.body;
+  std::vector<cfd::FlappingWing> wings;
+  for (int side = 0; side < 2; ++side) {
+    cfd::FlappingWing w;
+    w.name = side == 0 ? "left" : "right";
+    w.kinematics = carried_[std::size_t(side)];
+    w.mirrored = side == 0;
+    w.mass = wing_mass_;
+    wings.push_back(std::move(w));
+  }
+  std::optional<cfd::BodyGrid> grid;
+  if (s_.body) {
+    body_grid_.emplace(flight_body_model(body_->params), s_.body_grid);
+    cfd::BodyGrid b;
+    b.grid = body_grid_->generate(beam_centreline(*body_, step.state->nodes));
+    b.frame = beam::body_frame(*body_, *step.state);
+    b.origin = beam::centre_of_mass(body_->model, *step.state);
+    grid = std::move(b);
+  }
+  cfd::FlappingCfdSettings cs = s_.cfd;
+  cs.wingbeats = std::numeric_limits<double>::max();  // the flight decides when it ends
+  cfd_ = std::make_unique<cfd::FlappingWingsCfd>(planform_, std::move(wings), std::move(grid), s_.rho, s_.nu, cs);
+}
+
+// The body's nodes at t(n+1): each node's own position and velocity with the rigid motion's
+// acceleration (the predictor of the wing bases, which keeps the stiff elements' local modes
+// out), held while tethered.
+void FlightCfd::place_body(const FlightStep& step) {
+  const std::vector<beam::NodeState>& now = step.state->nodes;
+  predicted_ = now;
+  if (!step.tethered) {
+    const double h = step.h;
+    for (beam::NodeState& n : predicted_) {
+      n.x = n.x + h * n.v + 0.5 * h * h * step.motion.point_acceleration(n.x);
+      n.R = exp_so3(h * n.omega + 0.5 * h * h * step.motion.alpha) * n.R;
+    }
+  }
+  if (!s_.body) return;
+  beam::State s = *step.state;
+  s.nodes = predicted_;
+  cfd_->set_body(body_grid_->generate(beam_centreline(*body_, predicted_)).x, beam::body_frame(*body_, s),
+                 beam::centre_of_mass(body_->model, s));
+}
+
+// Every moving grid inside the background's uniform core at t.
+void FlightCfd::check_core(double t) const {
+  const overset::BackgroundSettings& bg = cfd_->background();
+  auto inside = [&](const std::vector<Vec3>& x) {
+    for (const Vec3& p : x)
+      if ((p.array() < bg.core_lo.array()).any() || (p.array() > bg.core_hi.array()).any()) return false;
+    return true;
+  };
+  bool ok = true;
+  for (const cfd::PrescribedWingMotion& w : cfd_->wings()) ok = ok && inside(w.nodes(t));
+  if (ok) return;
+  throw SolverError(fmt::format(
+      "free flight: at t = {:.6g} s a wing grid leaves the background's uniform core ({:.4g} .. {:.4g}, "
+      "{:.4g} .. {:.4g}, {:.4g} .. {:.4g} m); enlarge cfd.background_margin",
+      t, bg.core_lo.x(), bg.core_hi.x(), bg.core_lo.y(), bg.core_hi.y(), bg.core_lo.z(), bg.core_hi.z()));
+}
+
+FlightAeroLoads FlightCfd::loads(const FlightStep& step) {
+  if (!cfd_) {
+    for (int side = 0; side < 2; ++side)
+      carried_[std::size_t(side)]->set(step.wings[side].kinematics, step.wings[side].wingbeat_start,
+                                       step.wings[side].base_start, step.t);
+    start(step);
+  }
+  const double t_n = cfd_->latest().t;
+  if (std::abs(t_n - step.t) > 1e-9 * step.h)
+    throw SolverError(fmt::format("free flight: the flow is at t = {} s, the body at {} s", t_n, step.t));
+  for (int side = 0; side < 2; ++side)
+    carried_[std::size_t(side)]->set(step.wings[side].kinematics, step.wings[side].wingbeat_start,
+                                     step.wings[side].base_start, t_n);
+  place_body(step);
+  check_core(t_n + step.h);
+  cfd_->set_time_step(step.h);
+  cfd_->step();
+  const cfd::FlappingSample& l = cfd_->latest();
+  FlightAeroLoads out;
+  for (std::size_t side = 0; side < 2; ++side) {
+    out.wings[side].force = l.wings[side].force;
+    out.wings[side].moment = l.wings[side].moment;
+  }
+  if (s_.body) spread_body_loads(predicted_, out);
+  return out;
+}
+
+void FlightCfd::spread_body_loads(const std::vector<beam::NodeState>& nodes, FlightAeroLoads& out) const {
+  const std::size_t axis = std::size_t(body_->abdomen_tip) + 1;
+  out.body_force.assign(nodes.size(), Vec3::Zero());
+  out.body_moment.assign(nodes.size(), Vec3::Zero());
+  const fluid::WallFaceForces f = cfd_->body_face_forces();
+  for (std::size_t i = 0; i < f.force.size(); ++i) {
+    std::size_t best = 0;
+    double d2 = std::numeric_limits<double>::max();
+    for (std::size_t k = 0; k < axis; ++k) {
+      const double d = (nodes[k].x - f.centre[i]).squaredNorm();
+      if (d < d2) d2 = d, best = k;
+    }
+    out.body_force[best] += f.force[i];
+    out.body_moment[best] += (f.centre[i] - nodes[best].x).cross(f.force[i]);
+  }
+}
+
+}  // namespace flexfly::coupling

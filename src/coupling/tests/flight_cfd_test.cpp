@@ -1,0 +1,138 @@
+// The free flight's CFD aerodynamics: the beam's axis as the body grid's centreline, the wing
+// kinematics carried by a moving base, and a coarse CFD free flight of one tethered and one free
+// wingbeat.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "flexfly/beam/measures.hpp"
+#include "flexfly/core/rotation.hpp"
+#include "flexfly/core/units.hpp"
+#include "flexfly/coupling/flight_cfd.hpp"
+#include "flexfly/coupling/free_flight.hpp"
+
+using namespace flexfly;
+using namespace flexfly::coupling;
+
+TEST(BeamCentreline, PassesThroughTheAxisNodesOfTheBuiltBody) {
+  for (double flexion : {0.0, 15 * kDeg}) {
+    beam::HawkmothBodyParams p;
+    p.abdominal_flexion = flexion;
+    const beam::HawkmothBody b = beam::build_hawkmoth_body(p);
+    const beam::State s = beam::initial_state(b.model);
+    const overset::Centreline c = beam_centreline(b, s.nodes);
+    // The head's front node and the thorax nodes (ahead of the flexion) sit at x = s_c - s.
+    double s_arc = 0;
+    for (int k = 0; k <= b.abdomen_tip; ++k) {
+      if (k > 0) s_arc += (b.model.nodes[std::size_t(k)].position - b.model.nodes[std::size_t(k - 1)].position).norm();
+      const double x = p.head_length + 0.5 * p.thorax_length - s_arc;
+      const overset::CentrelinePoint q = c(x);
+      EXPECT_LT((q.position - b.model.nodes[std::size_t(k)].position).norm(), 1e-15) << "node " << k;
+      const Mat3 expected = k >= b.model.elements[std::size_t(b.joint_elements[1])].j
+                                ? b.body_rotation * rot_y(flexion)
+                                : b.body_rotation;
+      EXPECT_LT((q.frame - expected).norm(), 1e-14) << "node " << k;
+    }
+    // The straight body: the grid's wall is the straight grid turned by the thoracic pitch and
+    // moved to the thorax centre.
+    if (flexion == 0) {
+      const overset::BodyGridGenerator g(flight_body_model(p));
+      const overset::Block straight = g.generate(), carried = g.generate(c);
+      const Vec3 centre = c(0).position;
+      for (std::size_t n = 0; n < straight.x.size(); ++n)
+        EXPECT_LT((carried.x[n] - (centre + b.body_rotation * straight.x[n])).norm(), 1e-14);
+    }
+  }
+}
+
+TEST(CarriedKinematics, PoseVelocitiesAreTheRatesOfItsPositions) {
+  // A wing flapping on a base that moves, turns and accelerates: the velocity of a wing point
+  // and the angular velocity are the time derivatives of the pose (central differences), the
+  // wall velocity the CFD imposes, to the predictor's own approximation: the base turns by
+  // exp(tau omega + tau^2/2 alpha), whose rate is omega + tau alpha up to O(tau^2 |omega| |alpha|)
+  // (exact when omega and alpha are parallel).
+  model::FlappingParams fp = model::harmonic_flapping(26.0, 1.71, 24.0 * kDeg, std::numbers::pi / 2, -50.0 * kDeg);
+  fp.hinge = Vec3::Zero();
+  const std::shared_ptr<const model::Kinematics> k = model::make_kinematics(fp);
+  detail::BaseState b{Vec3(0.01, -0.02, 0.03), Vec3(0.3, 0.1, -0.2), Vec3(2, -1, 4), exp_so3(Vec3(0.2, -0.4, 0.1)),
+                      Vec3(3, -2, 5), Vec3(40, 70, -30)};
+  CarriedKinematics c;
+  c.set(k, 0.004, b, 0.010);
+  const Vec3 y(0.02, -0.01, 0.003);
+  const double t = 0.0113, d = 1e-6;
+  const Pose p = c.pose(t), pp = c.pose(t + d), pm = c.pose(t - d);
+  const double tau = t - 0.010, bound = tau * tau * b.omega.norm() * b.alpha.norm();
+  const Vec3 w_fd = log_so3(pp.rotation * pm.rotation.transpose()) / (2 * d);
+  EXPECT_LT((p.omega - w_fd).norm(), bound);
+  const Vec3 v_fd = (pp.to_global(y) - pm.to_global(y)) / (2 * d);
+  EXPECT_LT((p.point_velocity(y) - v_fd).norm(), bound * y.norm() + 1e-8 * v_fd.norm());
+  // With omega parallel to alpha the rates are exact (to the differences' error).
+  b.alpha = 12 * b.omega;
+  c.set(k, 0.004, b, 0.010);
+  const Pose q = c.pose(t), qp = c.pose(t + d), qm = c.pose(t - d);
+  EXPECT_LT((q.omega - log_so3(qp.rotation * qm.rotation.transpose()) / (2 * d)).norm(), 1e-7 * q.omega.norm());
+  // At the step's start the base is the given state.
+  EXPECT_LT((c.pose(0.010).position - b.x).norm(), 1e-18);
+}
+
+namespace {
+
+FlightCfdSettings coarse_flight_cfd() {
+  FlightCfdSettings s;
+  cfd::FlappingCfdSettings& c = s.cfd;
+  c.grid.wing.points_around = 25;
+  c.grid.wing.points_normal = 11;
+  c.grid.wing.points_span = 9;
+  c.grid.wing.edge_cells = 3;
+  c.grid.wing.first_spacing = 5e-3;
+  c.grid.wing.outer_distance = 1.0;
+  c.grid.background_spacing = 0.6;
+  c.grid.background_ratio = 1.5;
+  c.grid.background_margin = 0.6;
+  c.grid.far_field = 1.5;
+  c.max_subiterations = 6;
+  s.body_grid.points_around = 17;
+  s.body_grid.points_normal = 9;
+  s.body_grid.points_axial = 17;
+  s.body_grid.first_spacing = 0.02;
+  return s;
+}
+
+}  // namespace
+
+TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
+  FreeFlightParams p;
+  p.steps_per_wingbeat = 40;
+  p.wingbeats = 2;
+  p.tethered_wingbeats = 1;
+  p.free_trim = false;
+  const model::Planform wing = table41_planform();
+  auto aero = std::make_unique<FlightCfd>(wing, p.wing_mass, coarse_flight_cfd());
+  const FlightCfd* cfd = aero.get();
+  FreeFlight sim(p, wing, std::move(aero));
+  while (!sim.finished()) sim.step();
+  const FreeFlightResult& r = sim.result();
+  ASSERT_EQ(r.steps.size(), 80u);
+  ASSERT_EQ(r.beats.size(), 2u);
+  EXPECT_TRUE(r.beats[0].tethered);
+  EXPECT_FALSE(r.beats[1].tethered);
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const StepRecord& s = r.steps[i];
+    ASSERT_TRUE(s.aero_force.allFinite()) << "step " << i;
+    if (i < 40) {  // tethered
+      EXPECT_LT((s.com - r.com0).norm(), 1e-15) << "step " << i;
+    }
+  }
+  EXPECT_GT((r.steps.back().com - r.com0).norm(), 0);  // free: the body moves
+  // The wings and the body in the flow; the body's loads on its nodes sum to its wall loads.
+  ASSERT_TRUE(cfd->started());
+  const cfd::FlappingSample& l = cfd->cfd().latest();
+  ASSERT_EQ(l.wings.size(), 2u);
+  EXPECT_LT((r.steps.back().aero_force - l.total_force()).norm(), 1e-12 * l.total_force().norm());
+  EXPECT_EQ(cfd->cfd().steps(), 80);
+  // Left and right mirror each other in the tethered wingbeat: no mean side force (to the
+  // iteration error of 6 sub-iterations).
+  EXPECT_LT(std::abs(r.beats[0].mean_aero_force.y()), 0.05 * std::abs(r.beats[0].mean_aero_force.z()));
+}
