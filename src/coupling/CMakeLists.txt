@@ -12,6 +12,7 @@ add_library(flexfly_coupling
   src/revolving_fsi_output.cpp
   src/verify.cpp
   src/verify_fsi.cpp
+  src/verify_freeflight.cpp
   src/wing_interface.cpp
   src/wingbeat.cpp)
 target_include_directories(flexfly_coupling PUBLIC include)

@@ -22,8 +22,9 @@ void add_run_air_and_wing_keys(io::Schema& s) {
            "(kinematics, planform, angles of attack, aerodynamic model and grid).");
   s.string("aero", "quasi-steady",
            "Aerodynamic model: quasi-steady blade elements (seconds), or cfd: the fluid solver on "
-           "overset grids ([cfd]; the revolving wing, flapping and morphing wings).")
-      .one_of({"quasi-steady", "cfd"});
+           "overset grids ([cfd]; the revolving wing, flapping and morphing wings, the free flight's "
+           "wings and body), or none (free flight only: gravity and the wings' inertia alone, a check).")
+      .one_of({"quasi-steady", "cfd", "none"});
 
   s.section("output", "Where and what a run writes.");
   s.string("output.folder", "",

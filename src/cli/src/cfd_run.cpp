@@ -138,7 +138,10 @@ void check_cfd_case(const io::Case& c) {
   if (c.boolean("fsi.flexible") && c.string("aero") != "cfd")
     c.fail("fsi.flexible", "aero = \"cfd\" (the flexible wing is coupled to the fluid solver)",
            "aero = \"" + c.string("aero") + "\"");
+  if (c.string("aero") == "none" && !c.boolean("freeflight.enabled"))
+    c.fail("aero", "quasi-steady or cfd (none is for a free flight only)", "\"none\"");
   if (c.string("aero") != "cfd") return;
+  if (c.boolean("freeflight.enabled")) return;  // the free flight checks its own keys
   if (c.boolean("fsi.flexible")) {
     if (c.string("kinematics.type") != "revolving")
       c.fail("kinematics.type", "\"revolving\" with fsi.flexible (the flexible wing is the revolving one)",

@@ -27,6 +27,12 @@ void add_cfd_grid_keys(io::Schema& s) {
            "stays on the fine core; more cells, and with a rotating background still one overset "
            "assembly), auto (wing for a rotating background, swept for a fixed one, which needs it).")
       .one_of({"auto", "wing", "swept"});
+  s.real("cfd.background_margin", 0.3, "c_m",
+         "Flapping wings: the background's uniform core reaches this far beyond the region the wings "
+         "sweep in a wingbeat (and the body); a free flight's wings must stay inside it (the run stops "
+         "when a wing grid leaves it): room for the flight's drift.")
+      .positive()
+      .at_most(100);
   s.real("cfd.core_depth", 0.0, "R",
          "The background's uniform core reaches this much further down than the grid it holds: "
          "the wake of the steady phase descends below the swept disc.")
@@ -121,7 +127,8 @@ void add_cfd_flapping_keys(io::Schema& s) {
   s.boolean("cfd.body", false,
             "Flapping wings: the body too, a body-fitted grid around the smoothed head, thorax and "
             "abdomen of [body] (docs/overset.md, \"Body grid\"), held fixed with its thorax centre at "
-            "the origin; its loads go to forces.csv.");
+            "the origin; its loads go to forces.csv. A free flight: the body follows the beam's deformed "
+            "axis and its loads go to the beam's nodes.");
   s.real("cfd.body_pitch", 40.0, "deg",
          "With cfd.body: the angle of the body axis to the horizontal, nose up (the thoracic angle; "
          "cases/freeflight.toml: 40). The outputs in the body frame use these body axes.")

@@ -15,6 +15,8 @@
 #include "cfd_run.hpp"
 #include "flapping_cfd_run.hpp"
 #include "freeflight_run.hpp"
+#include "flexfly/coupling/flight_cfd.hpp"
+#include "flexfly/overset/wing_grid.hpp"
 #include "flexfly/io/csv.hpp"
 #include "flexfly/core/units.hpp"
 #include "flexfly/io/output_folder.hpp"
@@ -77,7 +79,19 @@ int run_check(const CheckOptions& o) {
                            "I_xx {:.4g}, I_yy {:.4g}, I_zz {:.4g} kg m^2\n",
                            body.length * 1e3, body.com.x() * 1e3, body.inertia(0, 0),
                            body.inertia(1, 1), body.inertia(2, 2));
-  if (c.string("aero") == "cfd") {
+  if (c.string("aero") == "cfd" && is_free_flight_case(c)) {
+    const cfd::FlappingCfdSettings fs = case_flapping_cfd_settings(c, "");
+    const std::size_t wing_cells = overset::WingGridGenerator(wing, fs.grid.wing).generate().cells();
+    const std::size_t body_cells =
+        c.boolean("cfd.body") ? overset::BodyGridGenerator(coupling::flight_body_model(free_flight_params(c).body))
+                                    .generate()
+                                    .cells()
+                              : 0;
+    std::cout << fmt::format("  cfd grids         two wings 2 x {} cells, body {} cells, background sized at the first "
+                             "step; {} steps\n",
+                             wing_cells, body_cells,
+                             c.integer("freeflight.wingbeats") * c.integer("freeflight.steps_per_wingbeat"));
+  } else if (c.string("aero") == "cfd") {
     // Estimates from the default run (coarse grid, 236,000 cells, 186 steps of 30 sub-iterations,
     // cfd.krylov_dim = 30): 550 MB resident, about 2.3 kB per cell, and about 10 min on one core,
     // 0.45 us per cell and sub-iteration, the overset assembly and the output included.

@@ -47,7 +47,8 @@ cfd::SurfaceDeformation morphing_deformation(const io::Case& c) {
 }  // namespace
 
 bool is_flapping_cfd_case(const io::Case& c) {
-  return c.string("aero") == "cfd" && c.string("kinematics.type") != "revolving";
+  return c.string("aero") == "cfd" && c.string("kinematics.type") != "revolving" &&
+         !c.boolean("freeflight.enabled");
 }
 
 cfd::FlappingCfdSettings case_flapping_cfd_settings(const io::Case& c, const std::string& dir) {
@@ -55,6 +56,7 @@ cfd::FlappingCfdSettings case_flapping_cfd_settings(const io::Case& c, const std
   read_flow_solver_keys(c, dir, s);
   s.grid = cfd::flapping_grid_level(c.string("cfd.grid"));
   s.grid.core_depth = c.real("cfd.core_depth");
+  s.grid.background_margin = c.real("cfd.background_margin");
   s.grid.wing.thickness = c.real("cfd.wing_thickness");
   s.steps_per_wingbeat = int(c.integer("cfd.steps_per_wingbeat"));
   s.wingbeats = c.real("flapping.wingbeats");

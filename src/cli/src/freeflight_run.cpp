@@ -11,6 +11,11 @@
 #include "case_loading.hpp"
 #include "case_model.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/core/progress_observer.hpp"
+#include "flexfly/coupling/flight_cfd.hpp"
+#include "flexfly/coupling/free_flight_output.hpp"
+#include "flapping_cfd_run.hpp"
+#include "stop_on_signal.hpp"
 #include "flexfly/core/units.hpp"
 #include "flexfly/io/output_file.hpp"
 #include "flexfly/io/output_folder.hpp"
@@ -30,9 +35,11 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
            "\"" + c.string("kinematics.type") + "\"");
   const model::KinematicsParams k = case_kinematics(c, 0);
   p.kinematics = std::get<model::FlappingParams>(k);
-  if (c.string("aero") != "quasi-steady")
-    c.fail("aero", "\"quasi-steady\" for a free-flight case", "\"" + c.string("aero") + "\"");
+  // The quasi-steady model also trims the baseline kinematics, whichever aerodynamics flies.
   p.aero = case_quasisteady_params(c);
+  if (c.string("aero") == "cfd" && !c.string("cfd.restart").empty())
+    c.fail("cfd.restart", "empty for a free flight (a CFD free flight starts from rest)",
+           "'" + c.string("cfd.restart") + "'");
   p.wing_mass = c.real("wing.mass");
   if (!(p.wing_mass > 0)) c.fail("wing.mass", "a wing mass > 0 kg for free flight", fmt::format("{}", p.wing_mass));
 
@@ -97,6 +104,36 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   return p;
 }
 
+std::unique_ptr<coupling::FlightAerodynamics> case_flight_aerodynamics(const io::Case& c, const model::Planform& wing,
+                                                                        const std::string& dir) {
+  const std::string& aero = c.string("aero");
+  if (aero == "none") return std::make_unique<coupling::NoAerodynamics>();
+  if (aero == "quasi-steady") return std::make_unique<coupling::QuasiSteadyFlight>(wing, case_quasisteady_params(c));
+  coupling::FlightCfdSettings s;
+  s.cfd = case_flapping_cfd_settings(c, dir);
+  s.body = c.boolean("cfd.body");
+  s.rho = c.real("air.rho");
+  s.nu = c.real("air.nu");
+  return std::make_unique<coupling::FlightCfd>(wing, c.real("wing.mass"), s);
+}
+
+namespace {
+
+void print_wingbeats(const coupling::FreeFlightResult& r) {
+  std::cout << fmt::format("\n{:>8} {:>8} | {:>8} {:>9} | {:>10} {:>10} | {:>12} {:>12} | {:>8}\n", "wingbeat",
+                           "tethered", "f Hz", "beta deg", "F_x mN", "F_z mN", "M_y uN m", "body M_y", "pitch");
+  for (const coupling::WingbeatRecord& b : r.beats)
+    std::cout << fmt::format("{:>8} {:>8} | {:>8.3f} {:>9.2f} | {:>10.4f} {:>10.4f} | {:>12.3f} {:>12.3f} | {:>8.2f}\n",
+                             b.index + 1, b.tethered ? "yes" : "no", b.frequency, b.stroke_plane / kDeg,
+                             b.mean_aero_force.x() * 1e3, b.mean_aero_force.z() * 1e3, b.mean_aero_moment.y() * 1e6,
+                             b.mean_body_aero_moment.y() * 1e6, b.mean_thoracic_angle / kDeg);
+  std::cout << fmt::format("(weight {:.4f} mN; M_y: mean aerodynamic pitching moment about the CoM, wings and body, "
+                           "nose up negative about +Y; pitch: mean thoracic angle, deg)\n",
+                           r.weight * 1e3);
+}
+
+}  // namespace
+
 int run_free_flight_case(const io::Case& c, const std::string& file, const std::string& output) {
   // Everything that can be checked is checked before anything is computed or written.
   const coupling::FreeFlightParams p = free_flight_params(c);
@@ -104,8 +141,28 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
   const std::string dir = output_folder(c, file, output);
   io::prepare_output_folder(dir);
   io::write_file_atomically((std::filesystem::path(dir) / "case.resolved.toml").string(), c.resolved_toml());
-  log::info("run {}: {} (free flight) into {}", c.file(), case_title(c), dir);
-  const coupling::FreeFlightResult r = coupling::run_free_flight(p, wing, dir);
+  log::info("run {}: {} (free flight, aerodynamics {}) into {}", c.file(), case_title(c), c.string("aero"), dir);
+  coupling::FreeFlight sim(p, wing, case_flight_aerodynamics(c, wing, dir));
+  Observers<coupling::FreeFlight> observers = coupling::free_flight_observers(dir, wing);
+  for (auto& o : coupling::flight_cfd_observers(dir, c.string("aero") == "cfd" ? c.reals("cfd.flow_vtk_phases")
+                                                                                : std::vector<double>{}))
+    observers.push_back(std::move(o));
+  if (c.string("aero") == "cfd")
+    observers.push_back(std::make_unique<ProgressObserver<coupling::FreeFlight>>(
+        "cfd free flight", p.wingbeats / sim.baseline_frequency(), 0.0, [](const coupling::FreeFlight& s) {
+          const coupling::StepRecord& q = s.latest();
+          return std::pair{q.t, fmt::format("wingbeat {}, F_z {:.4g} mN, pitch {:.2f} deg",
+                                            s.result().beats.size() + 1, q.aero_force.z() * 1e3,
+                                            q.thoracic_angle / kDeg)};
+        }));
+  const StopOnSignal stop;
+  const bool stopped = run_simulation(sim, observers, &stop.requested());
+  const coupling::FreeFlightResult& r = sim.result();
+  if (r.beats.empty()) {
+    log::warn("free flight: stopped by signal {} before the first wingbeat ended", stop.signal_number());
+    return 128 + stop.signal_number();
+  }
+  print_wingbeats(r);
 
   double pitch_dev = 0, com_dev = 0;
   for (const auto& b : r.beats)
@@ -120,9 +177,14 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
       r.beats.size(), p.tethered_wingbeats, p.controller ? "on" : "off", pitch_dev / kDeg,
       last.mean_thoracic_angle / kDeg, last.frequency, last.stroke_plane / kDeg, com_dev,
       r.body_length * 1e3);
-  std::cout << "\nwritten: " << dir
-            << "/{free_flight_steps.csv, free_flight_wingbeats.csv, vtk/free_flight.pvd}, " << dir
-            << "/case.resolved.toml\n";
+  std::cout << "\nwritten: " << dir << "/{free_flight_steps.csv, free_flight_wingbeats.csv, vtk/free_flight.pvd"
+            << (c.string("aero") == "cfd" ? ", forces.csv, flow.pvd, surface_left.pvd, surface_right.pvd" : "")
+            << "}, " << dir << "/case.resolved.toml\n";
+  if (stopped) {
+    log::warn("free flight: stopped by signal {} at t = {:.5g} s (a free flight does not restart)",
+              stop.signal_number(), r.steps.back().t);
+    return 128 + stop.signal_number();
+  }
   return 0;
 }
 

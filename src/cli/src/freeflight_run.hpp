@@ -1,6 +1,7 @@
 #pragma once
 // `flexfly run` for a free-flight case (freeflight.enabled = true): coupling::run_free_flight
 // with the case's body, wing, kinematics, aerodynamics and controller.
+#include <memory>
 #include <string>
 
 #include "flexfly/coupling/free_flight.hpp"
@@ -11,7 +12,12 @@ namespace flexfly::cli {
 bool is_free_flight_case(const io::Case& c);
 // The parameters of the case; InputError (file, line, key) for cross-key errors.
 coupling::FreeFlightParams free_flight_params(const io::Case& c);
-// Runs the case into the output folder (file: the case file; output: --output). Returns 0.
+// The case's aerodynamics (aero: quasi-steady, cfd with the [cfd] keys, none); `dir`: the run's
+// output folder.
+std::unique_ptr<coupling::FlightAerodynamics> case_flight_aerodynamics(const io::Case& c, const model::Planform& wing,
+                                                                        const std::string& dir);
+// Runs the case into the output folder (file: the case file; output: --output). Returns 0, or
+// 128 + the signal that stopped it.
 int run_free_flight_case(const io::Case& c, const std::string& file, const std::string& output);
 
 }  // namespace flexfly::cli

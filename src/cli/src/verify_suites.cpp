@@ -62,6 +62,8 @@ std::vector<Suite> verification_suites() {
 #endif
 #ifdef FLEXFLY_HAVE_COUPLING_SUITE
   s.push_back({"coupling", "coupled cases: free flight with the PD controller", verify_coupling});
+  s.push_back({"freeflight", "free flight coupling: free fall without air, the body's momentum balance (quasi-steady, CFD)",
+               coupling::verify_freeflight});
   s.push_back({"fsi", "flexible revolving wing: load transfer, deforming grid, vacuum and rigid limits",
                coupling::verify_fsi});
 #endif

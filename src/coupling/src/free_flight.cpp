@@ -74,6 +74,14 @@ const FreeFlightParams& checked(const FreeFlightParams& P) {
   return P;
 }
 
+// The loads before the first step: gravity alone, so that a body free from the start is
+// predicted to fall.
+beam::Loads start_loads(std::size_t nodes, const Vec3& gravity) {
+  beam::Loads l = beam::Loads::none(nodes);
+  l.gravity = gravity;
+  return l;
+}
+
 FreeFlightResult initial_result(const FlightSetup& S) {
   FreeFlightResult res;
   res.body_length = S.body_length;
@@ -121,7 +129,7 @@ FreeFlight::FreeFlight(const FreeFlightParams& P, const model::Planform& planfor
           beam::PdTarget{res_.com0.x() + P_.target_dx, res_.com0.z() + P_.target_dz,
                          std::isnan(P_.target_pitch) ? res_.thoracic0 : P_.target_pitch},
           P_.limits),
-      previous_(beam::Loads::none(S_.body.model.nodes.size())),
+      previous_(start_loads(S_.body.model.nodes.size(), P_.gravity)),
       aero_(aerodynamics ? std::move(aerodynamics) : std::make_unique<QuasiSteadyFlight>(planform, P_.aero)) {}
 
 // One step of the staggered coupling (Fig. 4.6).
@@ -244,6 +252,7 @@ void FreeFlight::record_step(const Vec3& aero_force, const Vec3& aero_moment, co
   StepRecord sr;
   sr.t = S_.s.time;
   sr.com = beam::centre_of_mass(S_.body.model, S_.s);
+  sr.com_velocity = beam::centre_of_mass_velocity(S_.body.model, S_.s);
   sr.thoracic_angle = beam::thoracic_angle(S_.body, S_.s);
   sr.abdominal_angle = beam::abdominal_angle(S_.body, S_.s);
   sr.aero_force = aero_force;

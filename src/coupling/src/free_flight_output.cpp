@@ -4,26 +4,33 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <numbers>
 #include "flexfly/core/units.hpp"
+#include "flexfly/cfd/flapping_output.hpp"
+#include "flexfly/coupling/flight_cfd.hpp"
 
 namespace flexfly::coupling {
 
 StepsCsv::StepsCsv(const std::string& path)
-    : csv_(path, {"t_s", "com_x_m", "com_y_m", "com_z_m", "thoracic_angle_deg", "abdominal_angle_deg",
-                  "aero_force_x_N", "aero_force_y_N", "aero_force_z_N"}) {}
+    : csv_(path, {"t_s", "com_x_m", "com_y_m", "com_z_m", "com_vx_m_per_s", "com_vy_m_per_s", "com_vz_m_per_s",
+                  "thoracic_angle_deg", "abdominal_angle_deg", "aero_force_x_N", "aero_force_y_N", "aero_force_z_N",
+                  "aero_moment_y_Nm", "body_aero_moment_y_Nm"}) {}
 
 void StepsCsv::after_step(const FreeFlight& sim) {
   const StepRecord& sr = sim.latest();
   const Vec3& fa = sr.aero_force;
-  csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.thoracic_angle / kDeg,
-            sr.abdominal_angle / kDeg, fa.x(), fa.y(), fa.z()});
+  csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.com_velocity.x(), sr.com_velocity.y(),
+            sr.com_velocity.z(), sr.thoracic_angle / kDeg, sr.abdominal_angle / kDeg, fa.x(), fa.y(), fa.z(),
+            sr.aero_moment.y(), sr.body_aero_moment.y()});
 }
 
 WingbeatsCsv::WingbeatsCsv(const std::string& path)
     : csv_(path, {"wingbeat", "tethered", "t0_s", "t1_s", "frequency_Hz", "stroke_plane_deg",
                   "positional_offset_deg", "feathering_offset_deg", "mean_aero_force_x_N", "mean_aero_force_y_N",
-                  "mean_aero_force_z_N", "mean_aero_moment_y_Nm", "mean_com_x_m", "mean_com_z_m",
+                  "mean_aero_force_z_N", "mean_aero_moment_y_Nm", "mean_body_aero_moment_y_Nm", "mean_com_x_m",
+                  "mean_com_z_m",
                   "mean_thoracic_angle_deg", "mean_abdominal_angle_deg"}) {}
 
 void WingbeatsCsv::after_step(const FreeFlight& sim) {
@@ -32,7 +39,8 @@ void WingbeatsCsv::after_step(const FreeFlight& sim) {
   constexpr double pi = std::numbers::pi;
   csv_.row({double(rec.index), rec.tethered ? 1.0 : 0.0, rec.t0, rec.t1, rec.frequency, rec.stroke_plane * 180 / pi,
             rec.positional_offset * 180 / pi, rec.feathering_offset * 180 / pi, rec.mean_aero_force.x(),
-            rec.mean_aero_force.y(), rec.mean_aero_force.z(), rec.mean_aero_moment.y(), rec.mean_com.x(),
+            rec.mean_aero_force.y(), rec.mean_aero_force.z(), rec.mean_aero_moment.y(),
+            rec.mean_body_aero_moment.y(), rec.mean_com.x(),
             rec.mean_com.z(), rec.mean_thoracic_angle * 180 / pi, rec.mean_abdominal_angle * 180 / pi});
 }
 
@@ -69,6 +77,46 @@ Observers<FreeFlight> free_flight_observers(const std::string& dir, const model:
   o.push_back(std::make_unique<StepsCsv>(dir + "/free_flight_steps.csv"));
   o.push_back(std::make_unique<WingbeatsCsv>(dir + "/free_flight_wingbeats.csv"));
   o.push_back(std::make_unique<FlightFrames>(dir + "/vtk", planform));
+  return o;
+}
+
+namespace {
+
+// An observer of the flow of a CFD free flight: begins at the first step the flow exists (the
+// grids are built there) and forwards every later step.
+class OfFlightCfd : public Observer<FreeFlight> {
+public:
+  using Make = std::function<std::unique_ptr<cfd::FlappingObserver>(const cfd::FlappingWingsCfd&)>;
+  explicit OfFlightCfd(Make make) : make_(std::move(make)) {}
+  void after_step(const FreeFlight& sim) override {
+    const auto* f = dynamic_cast<const FlightCfd*>(&sim.aerodynamics());
+    if (!f || !f->started()) return;
+    if (!inner_) {
+      inner_ = make_(f->cfd());
+      inner_->begin(f->cfd());
+    }
+    inner_->after_step(f->cfd());
+  }
+  void end(const FreeFlight& sim) override {
+    if (inner_) inner_->end(dynamic_cast<const FlightCfd&>(sim.aerodynamics()).cfd());
+  }
+
+private:
+  Make make_;
+  std::unique_ptr<cfd::FlappingObserver> inner_;
+};
+
+}  // namespace
+
+Observers<FreeFlight> flight_cfd_observers(const std::string& dir, const std::vector<double>& phases) {
+  Observers<FreeFlight> o;
+  o.push_back(std::make_unique<OfFlightCfd>([dir](const cfd::FlappingWingsCfd& cfd) {
+    return std::make_unique<cfd::FlappingForcesCsv>(dir + "/forces.csv", cfd, std::vector<cfd::FlappingSample>{});
+  }));
+  if (!phases.empty())
+    o.push_back(std::make_unique<OfFlightCfd>([dir, phases](const cfd::FlappingWingsCfd&) {
+      return std::make_unique<cfd::FlappingSnapshots>(dir, phases);
+    }));
   return o;
 }
 

@@ -12,6 +12,7 @@
 #include "flexfly/core/units.hpp"
 #include "flexfly/coupling/flight_cfd.hpp"
 #include "flexfly/coupling/free_flight.hpp"
+#include "flexfly/coupling/verify.hpp"
 
 using namespace flexfly;
 using namespace flexfly::coupling;
@@ -77,31 +78,6 @@ TEST(CarriedKinematics, PoseVelocitiesAreTheRatesOfItsPositions) {
   EXPECT_LT((c.pose(0.010).position - b.x).norm(), 1e-18);
 }
 
-namespace {
-
-FlightCfdSettings coarse_flight_cfd() {
-  FlightCfdSettings s;
-  cfd::FlappingCfdSettings& c = s.cfd;
-  c.grid.wing.points_around = 25;
-  c.grid.wing.points_normal = 11;
-  c.grid.wing.points_span = 9;
-  c.grid.wing.edge_cells = 3;
-  c.grid.wing.first_spacing = 5e-3;
-  c.grid.wing.outer_distance = 1.0;
-  c.grid.background_spacing = 0.6;
-  c.grid.background_ratio = 1.5;
-  c.grid.background_margin = 0.6;
-  c.grid.far_field = 1.5;
-  c.max_subiterations = 6;
-  s.body_grid.points_around = 17;
-  s.body_grid.points_normal = 9;
-  s.body_grid.points_axial = 17;
-  s.body_grid.first_spacing = 0.02;
-  return s;
-}
-
-}  // namespace
-
 TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
   FreeFlightParams p;
   p.steps_per_wingbeat = 40;
@@ -109,7 +85,7 @@ TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
   p.tethered_wingbeats = 1;
   p.free_trim = false;
   const model::Planform wing = table41_planform();
-  auto aero = std::make_unique<FlightCfd>(wing, p.wing_mass, coarse_flight_cfd());
+  auto aero = std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid());
   const FlightCfd* cfd = aero.get();
   FreeFlight sim(p, wing, std::move(aero));
   while (!sim.finished()) sim.step();

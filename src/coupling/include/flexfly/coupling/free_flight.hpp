@@ -19,6 +19,7 @@ namespace flexfly::coupling {
 struct StepRecord {
   double t = 0;
   Vec3 com = Vec3::Zero();
+  Vec3 com_velocity = Vec3::Zero();
   double thoracic_angle = 0, abdominal_angle = 0;  // rad
   Vec3 aero_force = Vec3::Zero();                  // wings and body, N
   Vec3 aero_moment = Vec3::Zero();                 // wings and body, about the CoM, N m
@@ -72,7 +73,12 @@ public:
   const std::array<Pose, 2>& wing_poses() const { return poses_; }  // left, right, at the last step
   int step_in_wingbeat() const { return i_; }                      // 1 .. steps_per_wingbeat
   const FlightAerodynamics& aerodynamics() const { return *aero_; }
+  double baseline_frequency() const { return baseline_.frequency; }  // Hz, after the trim
+  // The loads of the last step on the beam's nodes (aerodynamic, the wings' inertial reactions,
+  // gravity): what the body's step integrated.
+  const beam::Loads& applied_loads() const { return previous_; }
   bool wingbeat_ended() const { return i_ == P_.steps_per_wingbeat; }
+  bool tethered() const { return tethered_; }  // the wingbeat of the last step
 
 private:
   void begin_wingbeat();

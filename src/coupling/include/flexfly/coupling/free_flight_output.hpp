@@ -3,6 +3,7 @@
 // free_flight_steps.csv (a row per step), free_flight_wingbeats.csv (a row per wingbeat: its
 // kinematics and means) and vtk/free_flight.pvd (body and wings, ten frames per wingbeat).
 #include <string>
+#include <vector>
 
 #include "flexfly/core/simulation.hpp"
 #include "flexfly/coupling/free_flight.hpp"
@@ -46,5 +47,11 @@ private:
 
 // The three above, writing into `dir` (created).
 Observers<FreeFlight> free_flight_observers(const std::string& dir, const model::Planform& planform);
+
+// A CFD free flight (flight_cfd.hpp) also writes what a flapping-wing CFD run writes, from its
+// flow: forces.csv (each wing's and the body's loads per step) and the flow and wing surfaces at
+// `phases` (t/T of the first wingbeat's period: flow.pvd, surface_<wing>.pvd). Nothing for
+// other aerodynamics.
+Observers<FreeFlight> flight_cfd_observers(const std::string& dir, const std::vector<double>& phases);
 
 }  // namespace flexfly::coupling
