@@ -3,6 +3,7 @@
 add_library(flexfly_coupling
   src/flight_aerodynamics.cpp
   src/flight_cfd.cpp
+  src/flight_checkpoint.cpp
   src/free_flight.cpp
   src/free_flight_output.cpp
   src/free_trim.cpp

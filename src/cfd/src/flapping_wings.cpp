@@ -143,7 +143,7 @@ FlappingWingsCfd::FlappingWingsCfd(const model::Planform& planform, std::vector<
 void FlappingWingsCfd::build_grids() {
   using overset::FaceKind;
   const double c = scales_.length;
-  background_ = flapping_background(wings_, body_, s_.grid, c, R_);
+  background_ = s_.background ? *s_.background : flapping_background(wings_, body_, s_.grid, c, R_);
   const overset::Block bg = overset::make_background_grid(background_);
 
   fluid::BoundaryCondition wall;

@@ -13,6 +13,8 @@
 #include "flexfly/core/log.hpp"
 #include "flexfly/core/progress_observer.hpp"
 #include "flexfly/coupling/flight_cfd.hpp"
+#include "flexfly/coupling/flight_checkpoint.hpp"
+#include "flexfly/cfd/flapping_output.hpp"
 #include "flexfly/coupling/free_flight_output.hpp"
 #include "flapping_cfd_run.hpp"
 #include "stop_on_signal.hpp"
@@ -38,8 +40,16 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   // The quasi-steady model also trims the baseline kinematics, whichever aerodynamics flies.
   p.aero = case_quasisteady_params(c);
   if (c.string("aero") == "cfd" && !c.string("cfd.restart").empty())
-    c.fail("cfd.restart", "empty for a free flight (a CFD free flight starts from rest)",
+    c.fail("cfd.restart", "empty for a free flight (freeflight.restart continues one)",
            "'" + c.string("cfd.restart") + "'");
+  if (const std::string& r = c.string("freeflight.restart"); !r.empty()) {
+    if (!std::filesystem::is_regular_file(c.path_of("freeflight.restart")))
+      c.fail("freeflight.restart", "an existing checkpoint.flight", "'" + c.path_of("freeflight.restart") + "' (not found)");
+    if (c.string("aero") == "cfd" &&
+        !std::filesystem::is_regular_file(coupling::fluid_checkpoint_beside(c.path_of("freeflight.restart"))))
+      c.fail("freeflight.restart", "a checkpoint.flight with the flow's checkpoint.chk beside it",
+             "'" + coupling::fluid_checkpoint_beside(c.path_of("freeflight.restart")) + "' (not found)");
+  }
   p.wing_mass = c.real("wing.mass");
   if (!(p.wing_mass > 0)) c.fail("wing.mass", "a wing mass > 0 kg for free flight", fmt::format("{}", p.wing_mass));
 
@@ -104,8 +114,9 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
   return p;
 }
 
-std::unique_ptr<coupling::FlightAerodynamics> case_flight_aerodynamics(const io::Case& c, const model::Planform& wing,
-                                                                        const std::string& dir) {
+std::unique_ptr<coupling::FlightAerodynamics> case_flight_aerodynamics(
+    const io::Case& c, const model::Planform& wing, const std::string& dir,
+    const std::optional<coupling::FlightCheckpoint>& restart) {
   const std::string& aero = c.string("aero");
   if (aero == "none") return std::make_unique<coupling::NoAerodynamics>();
   if (aero == "quasi-steady") return std::make_unique<coupling::QuasiSteadyFlight>(wing, case_quasisteady_params(c));
@@ -114,7 +125,15 @@ std::unique_ptr<coupling::FlightAerodynamics> case_flight_aerodynamics(const io:
   s.body = c.boolean("cfd.body");
   s.rho = c.real("air.rho");
   s.nu = c.real("air.nu");
-  return std::make_unique<coupling::FlightCfd>(wing, c.real("wing.mass"), s);
+  std::vector<cfd::FlappingSample> earlier;
+  if (restart) {
+    s.cfd.restart = coupling::fluid_checkpoint_beside(c.path_of("freeflight.restart"));
+    if (!restart->background)
+      c.fail("freeflight.restart", "the checkpoint of a CFD free flight", "one of another aerodynamics");
+    s.cfd.background = restart->background;
+    earlier = cfd::read_earlier_flapping_samples(s.cfd.restart, {"left", "right"});
+  }
+  return std::make_unique<coupling::FlightCfd>(wing, c.real("wing.mass"), s, std::move(earlier));
 }
 
 namespace {
@@ -141,15 +160,26 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
   const std::string dir = output_folder(c, file, output);
   io::prepare_output_folder(dir);
   io::write_file_atomically((std::filesystem::path(dir) / "case.resolved.toml").string(), c.resolved_toml());
+  std::optional<coupling::FlightCheckpoint> restart;
+  if (!c.string("freeflight.restart").empty())
+    restart = coupling::read_flight_checkpoint(c.path_of("freeflight.restart"),
+                                               beam::build_hawkmoth_body(p.body).model.nodes.size());
   log::info("run {}: {} (free flight, aerodynamics {}) into {}", c.file(), case_title(c), c.string("aero"), dir);
-  coupling::FreeFlight sim(p, wing, case_flight_aerodynamics(c, wing, dir));
+  coupling::FreeFlight sim(p, wing, case_flight_aerodynamics(c, wing, dir, restart));
+  if (restart) {
+    sim.restore(restart->flight);
+    log::info("free flight: continues from {} at t = {:.6g} s (wingbeat {}, step {})", c.path_of("freeflight.restart"),
+              sim.state().time, sim.result().beats.size() + 1, sim.state().step);
+  }
   Observers<coupling::FreeFlight> observers = coupling::free_flight_observers(dir, wing);
+  observers.push_back(
+      std::make_unique<coupling::FlightCheckpoints>(dir, int(c.integer("freeflight.checkpoint_steps"))));
   for (auto& o : coupling::flight_cfd_observers(dir, c.string("aero") == "cfd" ? c.reals("cfd.flow_vtk_phases")
                                                                                 : std::vector<double>{}))
     observers.push_back(std::move(o));
   if (c.string("aero") == "cfd")
     observers.push_back(std::make_unique<ProgressObserver<coupling::FreeFlight>>(
-        "cfd free flight", p.wingbeats / sim.baseline_frequency(), 0.0, [](const coupling::FreeFlight& s) {
+        "cfd free flight", p.wingbeats / sim.baseline_frequency(), sim.state().time, [](const coupling::FreeFlight& s) {
           const coupling::StepRecord& q = s.latest();
           return std::pair{q.t, fmt::format("wingbeat {}, F_z {:.4g} mN, pitch {:.2f} deg",
                                             s.result().beats.size() + 1, q.aero_force.z() * 1e3,
@@ -177,12 +207,14 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
       r.beats.size(), p.tethered_wingbeats, p.controller ? "on" : "off", pitch_dev / kDeg,
       last.mean_thoracic_angle / kDeg, last.frequency, last.stroke_plane / kDeg, com_dev,
       r.body_length * 1e3);
-  std::cout << "\nwritten: " << dir << "/{free_flight_steps.csv, free_flight_wingbeats.csv, vtk/free_flight.pvd"
+  std::cout << "\nwritten: " << dir
+            << "/{free_flight_steps.csv, free_flight_wingbeats.csv, vtk/free_flight.pvd, checkpoint.flight"
             << (c.string("aero") == "cfd" ? ", forces.csv, flow.pvd, surface_left.pvd, surface_right.pvd" : "")
             << "}, " << dir << "/case.resolved.toml\n";
   if (stopped) {
-    log::warn("free flight: stopped by signal {} at t = {:.5g} s (a free flight does not restart)",
-              stop.signal_number(), r.steps.back().t);
+    log::warn("free flight: stopped by signal {} at t = {:.5g} s; continue with --set freeflight.restart={} (and "
+              "another --output)",
+              stop.signal_number(), r.steps.back().t, (std::filesystem::path(dir) / "checkpoint.flight").string());
     return 128 + stop.signal_number();
   }
   return 0;

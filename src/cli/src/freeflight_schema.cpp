@@ -9,9 +9,10 @@ void add_freeflight_body_keys(io::Schema& s) {
   s.section("freeflight",
             "Free flight of the hawkmoth body (thesis 4.2.4): the 43-node beam body of [body] "
             "with both wings of [wing] flapping with the harmonic stroke of [flapping] "
-            "(kinematics.type = \"flapping\"), quasi-steady aerodynamics of [quasisteady], the "
-            "first wingbeats tethered, then free, under the PD controller (Eq. 4.5) acting once "
-            "per wingbeat. docs/coupling.md.");
+            "(kinematics.type = \"flapping\"), the aerodynamics of `aero` (quasi-steady: [quasisteady]; "
+            "cfd: both wings and the body in the flow of [cfd]; none: a check), the first wingbeats "
+            "tethered, then free, under the PD controller (Eq. 4.5) acting once per wingbeat. "
+            "docs/coupling.md.");
   s.boolean("freeflight.enabled", false,
             "Run this case as a free flight (true) instead of a single wing (false).");
   s.integer("freeflight.wingbeats", 20, "-", "Wingbeats in all, tethered ones included.")
@@ -21,6 +22,14 @@ void add_freeflight_body_keys(io::Schema& s) {
       .range(0, 100000);
   s.integer("freeflight.steps_per_wingbeat", 100, "-", "Body time steps per wingbeat.")
       .range(8, 100000);
+  s.integer("freeflight.checkpoint_steps", 100, "-",
+            "Write checkpoint.flight (and a CFD flight's checkpoint.chk beside it) every this many steps "
+            "and at the end; 0: at the end only.")
+      .range(0, 1000000000);
+  s.string("freeflight.restart", "",
+           "Checkpoint to continue from (checkpoint.flight of an earlier run of this case; a CFD flight "
+           "reads the checkpoint.chk beside it); empty: from the start. The restarted run continues the "
+           "straight one bit for bit; write it into another output folder.");
   s.real("freeflight.thoracic_angle", 40.0, "deg",
          "Initial thoracic angle from the horizon, nose up (thesis: 40 deg).")
       .range(-90, 90);

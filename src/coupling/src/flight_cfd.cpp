@@ -94,15 +94,23 @@ overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::v
   };
 }
 
-FlightCfd::FlightCfd(const model::Planform& planform, double wing_mass, const FlightCfdSettings& settings)
-    : planform_(planform), wing_mass_(wing_mass), s_(settings) {
-  if (!s_.cfd.restart.empty())
-    throw InputError("free flight: a CFD free flight cannot restart from a checkpoint (cfd.restart)");
+FlightCfd::FlightCfd(const model::Planform& planform, double wing_mass, const FlightCfdSettings& settings,
+                     std::vector<cfd::FlappingSample> earlier)
+    : planform_(planform), wing_mass_(wing_mass), s_(settings), earlier_(std::move(earlier)) {
+  if (!s_.cfd.restart.empty() && !s_.cfd.background)
+    throw InputError("free flight: a CFD restart needs the background of the run it continues");
   for (auto& c : carried_) c = std::make_shared<CarriedKinematics>();
 }
 
+// The grids are built on the flight's start (the body as built, the first wingbeat's wings on
+// the bases held there; the background's core around their sweep); a restart builds the same
+// and then reads the flow and the grids of its checkpoint.
 void FlightCfd::start(const FlightStep& step) {
+  if (!step.start) throw InputError("free flight: the CFD needs the flight's start");
+  const FlightStart& s0 = *step.start;
   body_ = step.body;
+  for (std::size_t side = 0; side < 2; ++side)
+    carried_[side]->set(s0.wings[side].kinematics, 0.0, s0.wings[side].base_start, 0.0);
   std::vector<cfd::FlappingWing> wings;
   for (int side = 0; side < 2; ++side) {
     cfd::FlappingWing w;
@@ -116,14 +124,15 @@ void FlightCfd::start(const FlightStep& step) {
   if (s_.body) {
     body_grid_.emplace(flight_body_model(body_->params), s_.body_grid);
     cfd::BodyGrid b;
-    b.grid = body_grid_->generate(beam_centreline(*body_, step.state->nodes));
-    b.frame = beam::body_frame(*body_, *step.state);
-    b.origin = beam::centre_of_mass(body_->model, *step.state);
+    b.grid = body_grid_->generate(beam_centreline(*body_, s0.state.nodes));
+    b.frame = beam::body_frame(*body_, s0.state);
+    b.origin = beam::centre_of_mass(body_->model, s0.state);
     grid = std::move(b);
   }
   cfd::FlappingCfdSettings cs = s_.cfd;
   cs.wingbeats = std::numeric_limits<double>::max();  // the flight decides when it ends
-  cfd_ = std::make_unique<cfd::FlappingWingsCfd>(planform_, std::move(wings), std::move(grid), s_.rho, s_.nu, cs);
+  cfd_ = std::make_unique<cfd::FlappingWingsCfd>(planform_, std::move(wings), std::move(grid), s_.rho, s_.nu, cs,
+                                                 earlier_);
 }
 
 // The body's nodes at t(n+1): each node's own position and velocity with the rigid motion's
@@ -164,12 +173,7 @@ void FlightCfd::check_core(double t) const {
 }
 
 FlightAeroLoads FlightCfd::loads(const FlightStep& step) {
-  if (!cfd_) {
-    for (int side = 0; side < 2; ++side)
-      carried_[std::size_t(side)]->set(step.wings[side].kinematics, step.wings[side].wingbeat_start,
-                                       step.wings[side].base_start, step.t);
-    start(step);
-  }
+  if (!cfd_) start(step);
   const double t_n = cfd_->latest().t;
   if (std::abs(t_n - step.t) > 1e-9 * step.h)
     throw SolverError(fmt::format("free flight: the flow is at t = {} s, the body at {} s", t_n, step.t));

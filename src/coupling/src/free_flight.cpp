@@ -130,7 +130,16 @@ FreeFlight::FreeFlight(const FreeFlightParams& P, const model::Planform& planfor
                          std::isnan(P_.target_pitch) ? res_.thoracic0 : P_.target_pitch},
           P_.limits),
       previous_(start_loads(S_.body.model.nodes.size(), P_.gravity)),
-      aero_(aerodynamics ? std::move(aerodynamics) : std::make_unique<QuasiSteadyFlight>(planform, P_.aero)) {}
+      aero_(aerodynamics ? std::move(aerodynamics) : std::make_unique<QuasiSteadyFlight>(planform, P_.aero)) {
+  start_.state = S_.s;
+  for (int side = 0; side < 2; ++side) {
+    WingOnBody& w = start_.wings[std::size_t(side)];
+    w.kinematics = model::make_kinematics(
+        flapping(P_.kinematics, current_, side == 0 ? model::WingSide::left : model::WingSide::right));
+    w.base_start = held_base(S_.s.nodes[std::size_t(S_.body.wing_base[side])]);
+    w.pose = wing_pose(*w.kinematics, 0, w.base_start);
+  }
+}
 
 // One step of the staggered coupling (Fig. 4.6).
 void FreeFlight::step() {
@@ -144,14 +153,18 @@ void FreeFlight::step() {
   if (wingbeat_ended()) end_wingbeat();
 }
 
-void FreeFlight::begin_wingbeat() {
-  i_ = 0;
-  tethered_ = beat_ < P_.tethered_wingbeats;
-  h_ = 1 / current_.frequency / P_.steps_per_wingbeat;
+void FreeFlight::make_wingbeat_kinematics() {
   kin_ = {std::shared_ptr<const model::Kinematics>(
               model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::left))),
           std::shared_ptr<const model::Kinematics>(
               model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::right)))};
+}
+
+void FreeFlight::begin_wingbeat() {
+  i_ = 0;
+  tethered_ = beat_ < P_.tethered_wingbeats;
+  h_ = 1 / current_.frequency / P_.steps_per_wingbeat;
+  make_wingbeat_kinematics();
   avg_.reset();
   rec_ = WingbeatRecord{};
   rec_.index = beat_;
@@ -184,6 +197,7 @@ beam::Loads FreeFlight::wing_loads(double t_local, Vec3& aero_force, Vec3& aero_
   st.tethered = tethered_;
   st.body = &S_.body;
   st.state = &s;
+  st.start = &start_;
   if (!tethered_) st.motion = rm;
   std::array<BaseState, 2> base;
   std::array<beam::WingBaseLoad, 2> inertial;
@@ -285,6 +299,60 @@ void FreeFlight::end_wingbeat() {
                             baseline_.feathering_offset + d.feathering_angle + o(1)};
   log::debug("wingbeat {}: mean pitch {:.2f} deg, CoM ({:.4f}, {:.4f}) m, next f {:.3f} Hz", beat_ - 1,
              a.pitch / kDeg, a.com.x(), a.com.z(), current_.frequency);
+}
+
+FreeFlight::Snapshot FreeFlight::snapshot() const {
+  Snapshot s;
+  s.state = S_.s;
+  s.result = res_;
+  s.baseline = baseline_;
+  s.current = current_;
+  s.pd_integral = pd_.integral();
+  s.beat = beat_;
+  s.step_in_wingbeat = i_;
+  s.tethered = tethered_;
+  s.released = released_;
+  s.h = h_;
+  s.abdominal_sum = abdominal_sum_;
+  s.held_time = held_time_;
+  s.averager = avg_.samples();
+  s.record = rec_;
+  s.poses = poses_;
+  s.previous = previous_;
+  s.rate_v = rate_v_;
+  s.rate_w = rate_w_;
+  s.mean_v = mean_v_;
+  s.mean_w = mean_w_;
+  return s;
+}
+
+void FreeFlight::restore(const Snapshot& s) {
+  const std::size_t n = S_.body.model.nodes.size();
+  if (s.state.nodes.size() != n || s.previous.force.size() != n)
+    throw InputError(fmt::format("free flight: the checkpoint's body has {} nodes, this case's {}",
+                                 s.state.nodes.size(), n));
+  S_.s = s.state;
+  res_ = s.result;
+  baseline_ = s.baseline;
+  current_ = s.current;
+  pd_.set_integral(s.pd_integral);
+  beat_ = s.beat;
+  i_ = s.step_in_wingbeat;
+  tethered_ = s.tethered;
+  released_ = s.released;
+  h_ = s.h;
+  abdominal_sum_ = s.abdominal_sum;
+  held_time_ = s.held_time;
+  avg_.reset();
+  for (const beam::FlightSample& f : s.averager) avg_.add(f);
+  rec_ = s.record;
+  poses_ = s.poses;
+  previous_ = s.previous;
+  rate_v_ = s.rate_v;
+  rate_w_ = s.rate_w;
+  mean_v_ = s.mean_v;
+  mean_w_ = s.mean_w;
+  make_wingbeat_kinematics();
 }
 
 FreeFlightResult run_free_flight(const FreeFlightParams& params, const model::Planform& planform,

@@ -18,8 +18,14 @@ StepsCsv::StepsCsv(const std::string& path)
                   "thoracic_angle_deg", "abdominal_angle_deg", "aero_force_x_N", "aero_force_y_N", "aero_force_z_N",
                   "aero_moment_y_Nm", "body_aero_moment_y_Nm"}) {}
 
-void StepsCsv::after_step(const FreeFlight& sim) {
-  const StepRecord& sr = sim.latest();
+// A restarted flight's records first.
+void StepsCsv::begin(const FreeFlight& sim) {
+  for (const StepRecord& sr : sim.result().steps) write(sr);
+}
+
+void StepsCsv::after_step(const FreeFlight& sim) { write(sim.latest()); }
+
+void StepsCsv::write(const StepRecord& sr) {
   const Vec3& fa = sr.aero_force;
   csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.com_velocity.x(), sr.com_velocity.y(),
             sr.com_velocity.z(), sr.thoracic_angle / kDeg, sr.abdominal_angle / kDeg, fa.x(), fa.y(), fa.z(),
@@ -33,9 +39,15 @@ WingbeatsCsv::WingbeatsCsv(const std::string& path)
                   "mean_com_z_m",
                   "mean_thoracic_angle_deg", "mean_abdominal_angle_deg"}) {}
 
+void WingbeatsCsv::begin(const FreeFlight& sim) {
+  for (const WingbeatRecord& rec : sim.result().beats) write(rec);
+}
+
 void WingbeatsCsv::after_step(const FreeFlight& sim) {
-  if (!sim.wingbeat_ended()) return;
-  const WingbeatRecord& rec = sim.result().beats.back();
+  if (sim.wingbeat_ended()) write(sim.result().beats.back());
+}
+
+void WingbeatsCsv::write(const WingbeatRecord& rec) {
   constexpr double pi = std::numbers::pi;
   csv_.row({double(rec.index), rec.tethered ? 1.0 : 0.0, rec.t0, rec.t1, rec.frequency, rec.stroke_plane * 180 / pi,
             rec.positional_offset * 180 / pi, rec.feathering_offset * 180 / pi, rec.mean_aero_force.x(),
@@ -110,8 +122,11 @@ private:
 
 Observers<FreeFlight> flight_cfd_observers(const std::string& dir, const std::vector<double>& phases) {
   Observers<FreeFlight> o;
+  // Made after the flow's first step: its earlier samples are all but that step's.
   o.push_back(std::make_unique<OfFlightCfd>([dir](const cfd::FlappingWingsCfd& cfd) {
-    return std::make_unique<cfd::FlappingForcesCsv>(dir + "/forces.csv", cfd, std::vector<cfd::FlappingSample>{});
+    const std::vector<cfd::FlappingSample>& h = cfd.history();
+    return std::make_unique<cfd::FlappingForcesCsv>(dir + "/forces.csv", cfd,
+                                                    std::vector<cfd::FlappingSample>(h.begin(), h.end() - 1));
   }));
   if (!phases.empty())
     o.push_back(std::make_unique<OfFlightCfd>([dir, phases](const cfd::FlappingWingsCfd&) {

@@ -10,7 +10,7 @@
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/units.hpp"
 #include "flexfly/coupling/revolving_fsi_output.hpp"
-#include "flexfly/io/checksum.hpp"
+#include "flexfly/io/binary_record.hpp"
 #include "flexfly/io/csv.hpp"
 #include "flexfly/io/input_file.hpp"
 #include "flexfly/io/output_file.hpp"
@@ -20,76 +20,6 @@ namespace {
 
 constexpr std::uint64_t kMagic = 0x314c485358454c46ull;  // "FLEXSHL1"
 
-class Writer {
-public:
-  template <class T>
-  void put(const T& v) {
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  void put_doubles(const double* p, std::size_t n) {
-    put(std::uint64_t(n));
-    bytes_.append(reinterpret_cast<const char*>(p), n * sizeof(double));
-  }
-  void put(const Eigen::VectorXd& v) { put_doubles(v.data(), std::size_t(v.size())); }
-  void put(const Vec3& v) { put_doubles(v.data(), 3); }
-  std::string finish() {
-    io::Fnv1a f;
-    f.add(bytes_.data(), bytes_.size());
-    put(f.h);
-    return std::move(bytes_);
-  }
-
-private:
-  std::string bytes_;
-};
-
-class Reader {
-public:
-  Reader(std::string bytes, std::string path) : bytes_(std::move(bytes)), path_(std::move(path)) {
-    if (bytes_.size() < 2 * sizeof(std::uint64_t)) fail("too short");
-    std::uint64_t stored;
-    std::memcpy(&stored, bytes_.data() + bytes_.size() - sizeof stored, sizeof stored);
-    io::Fnv1a f;
-    f.add(bytes_.data(), bytes_.size() - sizeof stored);
-    if (f.h != stored) fail("its checksum does not match its contents (the file is damaged or cut short)");
-    end_ = bytes_.size() - sizeof stored;
-  }
-  template <class T>
-  T get() {
-    T v;
-    take(&v, sizeof v);
-    return v;
-  }
-  void get_doubles(double* p, std::size_t n) {
-    if (get<std::uint64_t>() != n) fail("a field of an unexpected size");
-    take(p, n * sizeof(double));
-  }
-  Eigen::VectorXd vector() {
-    const auto n = get<std::uint64_t>();
-    if (n > (end_ - at_) / sizeof(double)) fail("a field longer than the file");
-    Eigen::VectorXd v(static_cast<std::ptrdiff_t>(n));
-    take(v.data(), n * sizeof(double));
-    return v;
-  }
-  Vec3 vec3() {
-    Vec3 v;
-    get_doubles(v.data(), 3);
-    return v;
-  }
-  [[noreturn]] void fail(const std::string& why) const {
-    throw InputError(fmt::format("{}: shell checkpoint: {}", path_, why));
-  }
-
-private:
-  void take(void* p, std::size_t n) {
-    if (n > end_ - at_) fail("cut short");
-    std::memcpy(p, bytes_.data() + at_, n);
-    at_ += n;
-  }
-  std::string bytes_, path_;
-  std::size_t at_ = 0, end_ = 0;
-};
-
 }  // namespace
 
 std::string shell_checkpoint_path(const std::string& fluid_checkpoint) {
@@ -97,7 +27,7 @@ std::string shell_checkpoint_path(const std::string& fluid_checkpoint) {
 }
 
 void write_shell_checkpoint(const std::string& path, const shell::DynamicSolver::Snapshot& s) {
-  Writer w;
+  io::BinaryWriter w;
   w.put(kMagic);
   w.put(std::uint64_t(s.u.size()));
   w.put(s.t);
@@ -116,7 +46,8 @@ void write_shell_checkpoint(const std::string& path, const shell::DynamicSolver:
 }
 
 shell::DynamicSolver::Snapshot read_shell_checkpoint(const std::string& path, int nodes) {
-  Reader r(io::read_input_file(path, std::size_t(1) << 34, "a shell checkpoint (checkpoint.shell)"), path);
+  io::BinaryReader r(io::read_input_file(path, std::size_t(1) << 34, "a shell checkpoint (checkpoint.shell)"), path,
+                     "shell checkpoint");
   if (r.get<std::uint64_t>() != kMagic) r.fail("not a flexfly shell checkpoint");
   const auto n = r.get<std::uint64_t>();
   if (n != std::uint64_t(nodes))

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 
@@ -11,6 +12,7 @@
 #include "flexfly/core/rotation.hpp"
 #include "flexfly/core/units.hpp"
 #include "flexfly/coupling/flight_cfd.hpp"
+#include "flexfly/coupling/flight_checkpoint.hpp"
 #include "flexfly/coupling/free_flight.hpp"
 #include "flexfly/coupling/verify.hpp"
 
@@ -111,4 +113,43 @@ TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
   // Left and right mirror each other in the tethered wingbeat: no mean side force (to the
   // iteration error of 6 sub-iterations).
   EXPECT_LT(std::abs(r.beats[0].mean_aero_force.y()), 0.05 * std::abs(r.beats[0].mean_aero_force.z()));
+}
+
+TEST(FlightCfd, RestartFromItsCheckpointsContinuesBitForBit) {
+  // The flight's checkpoint and the flow's beside it, written in the free wingbeat: the
+  // restarted run gives the straight run's body and loads exactly.
+  FreeFlightParams p;
+  p.steps_per_wingbeat = 40;
+  p.wingbeats = 2;
+  p.free_trim = false;
+  const model::Planform wing = table41_planform();
+  auto run_to = [&](FreeFlight& sim, int steps) {
+    for (int n = 0; n < steps && !sim.finished(); ++n) sim.step();
+  };
+  FreeFlight straight(p, wing, std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid()));
+  run_to(straight, 1000);
+
+  const std::string dir = (std::filesystem::temp_directory_path() / "flexfly_flight_cfd_restart").string();
+  std::filesystem::create_directories(dir);
+  FreeFlight first(p, wing, std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid()));
+  run_to(first, 50);
+  FlightCheckpoints(dir, 0).end(first);
+  const std::string flight = dir + "/checkpoint.flight";
+  const FlightCheckpoint c = read_flight_checkpoint(flight, first.body().model.nodes.size());
+  ASSERT_TRUE(c.background.has_value());
+  FlightCfdSettings s = flight_cfd_check_grid();
+  s.cfd.restart = fluid_checkpoint_beside(flight);
+  s.cfd.background = c.background;
+  auto aero = std::make_unique<FlightCfd>(wing, p.wing_mass, s);
+  const FlightCfd* cfd = aero.get();
+  FreeFlight resumed(p, wing, std::move(aero));
+  resumed.restore(c.flight);
+  run_to(resumed, 1000);
+  std::filesystem::remove_all(dir);
+
+  ASSERT_EQ(resumed.result().steps.size(), straight.result().steps.size());
+  for (std::size_t k = 0; k < straight.state().nodes.size(); ++k)
+    EXPECT_EQ(resumed.state().nodes[k].x, straight.state().nodes[k].x) << "node " << k;
+  EXPECT_EQ(resumed.result().steps.back().aero_force, straight.result().steps.back().aero_force);
+  EXPECT_EQ(cfd->cfd().steps(), 30);
 }

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
+#include "flexfly/core/error.hpp"
+#include "flexfly/coupling/flight_checkpoint.hpp"
 #include "flexfly/coupling/free_flight.hpp"
 #include "flexfly/io/csv.hpp"
 
@@ -53,4 +56,44 @@ TEST(FreeFlight, BadParametersAreRejected) {
   FreeFlightParams p;
   p.steps_per_wingbeat = 2;
   EXPECT_ANY_THROW(run_free_flight(p, table41_planform()));
+}
+
+TEST(FreeFlight, RestartFromACheckpointContinuesBitForBit) {
+  // Mid-wingbeat, after the release: the checkpoint's snapshot restored into a new flight gives
+  // the straight run's states and records exactly.
+  FreeFlightParams p;
+  p.steps_per_wingbeat = 40;
+  p.wingbeats = 3;
+  const model::Planform wing = table41_planform();
+  FreeFlight straight(p, wing);
+  while (!straight.finished()) straight.step();
+
+  FreeFlight first(p, wing);
+  for (int n = 0; n < 60; ++n) first.step();
+  const std::string path = (std::filesystem::temp_directory_path() / "flexfly_free_flight_restart.flight").string();
+  write_flight_checkpoint(path, FlightCheckpoint{first.snapshot(), std::nullopt});
+  const FlightCheckpoint c = read_flight_checkpoint(path, first.body().model.nodes.size());
+  EXPECT_FALSE(c.background.has_value());
+  FreeFlight resumed(p, wing);
+  resumed.restore(c.flight);
+  while (!resumed.finished()) resumed.step();
+  std::filesystem::remove(path);
+
+  ASSERT_EQ(resumed.result().steps.size(), straight.result().steps.size());
+  for (std::size_t k = 0; k < straight.state().nodes.size(); ++k) {
+    EXPECT_EQ(resumed.state().nodes[k].x, straight.state().nodes[k].x) << "node " << k;
+    EXPECT_EQ(resumed.state().nodes[k].v, straight.state().nodes[k].v) << "node " << k;
+  }
+  for (std::size_t b = 0; b < straight.result().beats.size(); ++b)
+    EXPECT_EQ(resumed.result().beats[b].mean_aero_force, straight.result().beats[b].mean_aero_force) << "beat " << b;
+  // A damaged file is refused with its name.
+  write_flight_checkpoint(path, FlightCheckpoint{first.snapshot(), std::nullopt});
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x7f');
+  }
+  EXPECT_THROW(read_flight_checkpoint(path, first.body().model.nodes.size()), InputError);
+  EXPECT_THROW(read_flight_checkpoint(path + ".missing", first.body().model.nodes.size()), InputError);
+  std::filesystem::remove(path);
 }

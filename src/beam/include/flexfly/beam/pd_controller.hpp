@@ -40,6 +40,7 @@ public:
   PeriodAverage average() const;
   void reset() { samples_.clear(); }
   std::size_t size() const { return samples_.size(); }
+  const std::vector<FlightSample>& samples() const { return samples_; }
 
 private:
   std::vector<FlightSample> samples_;
@@ -79,6 +80,7 @@ public:
   // accumulated only while no output is saturated (conditional integration against windup).
   KinematicsChange update(const PeriodAverage& avg);
   const Eigen::Vector3d& integral() const { return integral_; }
+  void set_integral(const Eigen::Vector3d& i) { integral_ = i; }  // a restart's
 
 private:
   PdGains gains_;

@@ -59,6 +59,9 @@ struct FlappingCfdSettings : FlowSolverSettings {
   double wingbeats = 3;            // the run ends at t = wingbeats T, > 0
   fluid::BcType far_field = fluid::BcType::farfield;  // the background's outer faces
   overset::DeformationSettings deformation;           // a morphing wing's grid
+  // Given: the background (a restarted free flight keeps the one its run was built on); none:
+  // flapping_background of the wings and the body at the start.
+  std::optional<overset::BackgroundSettings> background;
 };
 
 // The loads on one wing (SI, global components): force, moment about its base, the power it

@@ -30,6 +30,13 @@ struct WingOnBody {
   Pose pose;                     // at t(n+1)
 };
 
+// The flight at t = 0: the body as built, the first wingbeat's kinematics on the bases held
+// there. Where a CFD builds its grids (a restart too: its grids are the straight run's).
+struct FlightStart {
+  beam::State state;
+  std::array<WingOnBody, 2> wings;  // left, right
+};
+
 // What the aerodynamics sees at one step.
 struct FlightStep {
   double t = 0;  // t(n), s
@@ -39,6 +46,7 @@ struct FlightStep {
   const beam::HawkmothBody* body = nullptr;
   const beam::State* state = nullptr;  // the body at t(n)
   beam::RigidMotion motion;            // the body's rigid motion at t(n) (at rest when tethered)
+  const FlightStart* start = nullptr;
 };
 
 // The loads at t(n+1), global components: each wing's aerodynamic force and moment about its

@@ -11,7 +11,8 @@
 //   interpolated between the beam nodes' triads; the abdomen bends with the joint elements.
 // - The background stays fixed (the fluid at rest far away needs no frame change), its uniform
 //   core large enough for the flight: FlappingGrid::background_margin around the wings' sweep
-//   at the start. A step whose grids leave the core stops the run (SolverError naming the time).
+//   on the body held as it is at the start. A step whose wing grids leave the core stops the
+//   run (SolverError naming the time).
 // - The overset assembly is redone after every step (the wings move relative to the body).
 // - The body's own loads go to the beam's axis nodes: each wall face's force to the axis node
 //   nearest its centre, with the moment of its offset, so that their sum and moment are the
@@ -70,8 +71,11 @@ class FlightCfd final : public FlightAerodynamics {
 public:
   // `planform`: the wing (wing frame, metres); `wing_mass`: per wing (the inertial power of the
   // CFD samples). The grids are built at the first step, where the wings' first kinematics and
-  // the body are known. Throws InputError for a restart (not offered for the flight).
-  FlightCfd(const model::Planform& planform, double wing_mass, const FlightCfdSettings& settings);
+  // the body are known. A restart (settings.cfd.restart, the fluid checkpoint, with
+  // settings.cfd.background of the run it continues) reads the flow there; `earlier`: the CFD
+  // samples of that run (kept in the history).
+  FlightCfd(const model::Planform& planform, double wing_mass, const FlightCfdSettings& settings,
+            std::vector<cfd::FlappingSample> earlier = {});
   FlightAeroLoads loads(const FlightStep& step) override;
   std::string name() const override { return "cfd"; }
 
@@ -93,6 +97,7 @@ private:
   const beam::HawkmothBody* body_ = nullptr;
   std::vector<beam::NodeState> predicted_;  // the body's nodes at t(n+1)
   std::unique_ptr<cfd::FlappingWingsCfd> cfd_;
+  std::vector<cfd::FlappingSample> earlier_;
 };
 
 }  // namespace flexfly::coupling

@@ -65,6 +65,26 @@ public:
   bool finished() const { return beat_ >= P_.wingbeats; }
   void step();
 
+  // Everything a step changes: a checkpoint (flight_checkpoint.hpp) keeps it, and a run that
+  // restores it continues as the straight run would, bit for bit.
+  struct Snapshot {
+    beam::State state;
+    FreeFlightResult result;
+    detail::BeatKinematics baseline{}, current{};
+    Eigen::Vector3d pd_integral = Eigen::Vector3d::Zero();
+    int beat = 0, step_in_wingbeat = 0;
+    bool tethered = false, released = false;
+    double h = 0, abdominal_sum = 0, held_time = 0;
+    std::vector<beam::FlightSample> averager;
+    WingbeatRecord record;
+    std::array<Pose, 2> poses;
+    beam::Loads previous;
+    Vec3 rate_v = Vec3::Zero(), rate_w = Vec3::Zero(), mean_v = Vec3::Zero(), mean_w = Vec3::Zero();
+  };
+  Snapshot snapshot() const;
+  // Throws InputError when the snapshot's body has another node count.
+  void restore(const Snapshot& s);
+
   const FreeFlightParams& params() const { return P_; }
   const beam::HawkmothBody& body() const { return S_.body; }
   const beam::State& state() const { return S_.s; }
@@ -82,6 +102,7 @@ public:
 
 private:
   void begin_wingbeat();
+  void make_wingbeat_kinematics();
   beam::Loads wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment, Vec3& body_moment);
   void advance_body(const beam::Loads& loads);
   void record_step(const Vec3& aero_force, const Vec3& aero_moment, const Vec3& body_moment);
@@ -104,6 +125,7 @@ private:
   std::array<Pose, 2> poses_;
   beam::Loads previous_;
   std::unique_ptr<FlightAerodynamics> aero_;
+  FlightStart start_;
   // The release after the tethered wingbeats (FreeFlightParams::periodic_release).
   bool released_ = false;
   Vec3 rate_v_ = Vec3::Zero(), rate_w_ = Vec3::Zero(), mean_v_ = Vec3::Zero(), mean_w_ = Vec3::Zero();

@@ -16,20 +16,24 @@ namespace flexfly::coupling {
 class StepsCsv : public Observer<FreeFlight> {
 public:
   explicit StepsCsv(const std::string& path);
+  void begin(const FreeFlight& sim) override;
   void after_step(const FreeFlight& sim) override;
   void end(const FreeFlight&) override { csv_.close(); }
 
 private:
+  void write(const StepRecord& sr);
   io::CsvWriter csv_;
 };
 
 class WingbeatsCsv : public Observer<FreeFlight> {
 public:
   explicit WingbeatsCsv(const std::string& path);
+  void begin(const FreeFlight& sim) override;
   void after_step(const FreeFlight& sim) override;
   void end(const FreeFlight&) override { csv_.close(); }
 
 private:
+  void write(const WingbeatRecord& rec);
   io::CsvWriter csv_;
 };
 
