@@ -225,6 +225,12 @@ void FlappingWingsCfd::set_body(std::vector<Vec3> nodes, const Mat3& frame, cons
   body_->origin = origin;
 }
 
+void FlappingWingsCfd::repeat_step(const StepStart& start) {
+  flow_.solver().restore(start.fluid);
+  history_.resize(start.history);
+  steps_ = start.steps;
+}
+
 void FlappingWingsCfd::set_time_step(double seconds) {
   if (!(seconds > 0)) throw InputError(fmt::format("cfd: the time step must be > 0 (found {} s)", seconds));
   const double dt = seconds / scales_.time();

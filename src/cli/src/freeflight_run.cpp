@@ -86,6 +86,9 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
            fmt::format("at most {} steps in all (freeflight.wingbeats = {} times steps per wingbeat)", kMaxSteps,
                        p.wingbeats),
            fmt::format("{}, {} steps", p.steps_per_wingbeat, steps));
+  p.coupling_iterations = int(c.integer("freeflight.coupling_iterations"));
+  p.coupling_tolerance = c.real("freeflight.coupling_tolerance");
+  p.relaxation = c.real("freeflight.relaxation");
   p.trim = c.boolean("freeflight.trim");
   p.free_trim = c.boolean("freeflight.free_trim");
   p.periodic_release = c.boolean("freeflight.periodic_release");

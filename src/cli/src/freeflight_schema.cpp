@@ -22,6 +22,18 @@ void add_freeflight_body_keys(io::Schema& s) {
       .range(0, 100000);
   s.integer("freeflight.steps_per_wingbeat", 100, "-", "Body time steps per wingbeat.")
       .range(8, 100000);
+  s.integer("freeflight.coupling_iterations", 1, "-",
+            "Coupling of the free steps: 1 = staggered (thesis Fig. 4.6, one aerodynamic evaluation per step); "
+            "more = strong coupling, at most this many evaluations per step (the body's step, the wings and "
+            "body placed where it put them, the aerodynamics of the step again), Aitken-relaxed.")
+      .range(1, 1000);
+  s.real("freeflight.coupling_tolerance", 1e-3, "-",
+         "Strong coupling: the loads on the beam change by less than this (relative) between evaluations.")
+      .positive()
+      .at_most(1);
+  s.real("freeflight.relaxation", 0.5, "-", "Strong coupling: the first relaxation factor of each step (Aitken after).")
+      .positive()
+      .at_most(1);
   s.integer("freeflight.checkpoint_steps", 100, "-",
             "Write checkpoint.flight (and a CFD flight's checkpoint.chk beside it) every this many steps "
             "and at the end; 0: at the end only.")

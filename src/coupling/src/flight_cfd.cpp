@@ -12,15 +12,15 @@
 namespace flexfly::coupling {
 
 void CarriedKinematics::set(std::shared_ptr<const model::Kinematics> wingbeat, double wingbeat_start,
-                            const detail::BaseState& base, double t_n) {
+                            const detail::BaseState& base, double t_end) {
   k_ = std::move(wingbeat);
   t0_ = wingbeat_start;
   base_ = base;
-  tn_ = t_n;
+  tend_ = t_end;
 }
 
 Pose CarriedKinematics::pose(double t) const {
-  return detail::wing_pose(*k_, t - t0_, detail::advance(base_, t - tn_));
+  return detail::wing_pose(*k_, t - t0_, detail::advance(base_, t - tend_));
 }
 model::StrokeAngles CarriedKinematics::angles(double t) const { return k_->angles(t - t0_); }
 double CarriedKinematics::period() const { return k_->period(); }
@@ -110,7 +110,7 @@ void FlightCfd::start(const FlightStep& step) {
   const FlightStart& s0 = *step.start;
   body_ = step.body;
   for (std::size_t side = 0; side < 2; ++side)
-    carried_[side]->set(s0.wings[side].kinematics, 0.0, s0.wings[side].base_start, 0.0);
+    carried_[side]->set(s0.wings[side].kinematics, 0.0, s0.wings[side].base_end, 0.0);
   std::vector<cfd::FlappingWing> wings;
   for (int side = 0; side < 2; ++side) {
     cfd::FlappingWing w;
@@ -135,23 +135,12 @@ void FlightCfd::start(const FlightStep& step) {
                                                  earlier_);
 }
 
-// The body's nodes at t(n+1): each node's own position and velocity with the rigid motion's
-// acceleration (the predictor of the wing bases, which keeps the stiff elements' local modes
-// out), held while tethered.
+// The body grid on the body's axis at t(n+1).
 void FlightCfd::place_body(const FlightStep& step) {
-  const std::vector<beam::NodeState>& now = step.state->nodes;
-  predicted_ = now;
-  if (!step.tethered) {
-    const double h = step.h;
-    for (beam::NodeState& n : predicted_) {
-      n.x = n.x + h * n.v + 0.5 * h * h * step.motion.point_acceleration(n.x);
-      n.R = exp_so3(h * n.omega + 0.5 * h * h * step.motion.alpha) * n.R;
-    }
-  }
   if (!s_.body) return;
   beam::State s = *step.state;
-  s.nodes = predicted_;
-  cfd_->set_body(body_grid_->generate(beam_centreline(*body_, predicted_)).x, beam::body_frame(*body_, s),
+  s.nodes = step.body_end;
+  cfd_->set_body(body_grid_->generate(beam_centreline(*body_, step.body_end)).x, beam::body_frame(*body_, s),
                  beam::centre_of_mass(body_->model, s));
 }
 
@@ -174,12 +163,17 @@ void FlightCfd::check_core(double t) const {
 
 FlightAeroLoads FlightCfd::loads(const FlightStep& step) {
   if (!cfd_) start(step);
+  if (repeat_)
+    cfd_->repeat_step(step_start_);
+  else if (step.repeatable)
+    step_start_ = cfd_->step_start();  // a copy of the flow: only when the coupling may go back
+  repeat_ = false;
   const double t_n = cfd_->latest().t;
   if (std::abs(t_n - step.t) > 1e-9 * step.h)
     throw SolverError(fmt::format("free flight: the flow is at t = {} s, the body at {} s", t_n, step.t));
-  for (int side = 0; side < 2; ++side)
-    carried_[std::size_t(side)]->set(step.wings[side].kinematics, step.wings[side].wingbeat_start,
-                                     step.wings[side].base_start, t_n);
+  for (std::size_t side = 0; side < 2; ++side)
+    carried_[side]->set(step.wings[side].kinematics, step.wings[side].wingbeat_start, step.wings[side].base_end,
+                        t_n + step.h);
   place_body(step);
   check_core(t_n + step.h);
   cfd_->set_time_step(step.h);
@@ -190,7 +184,7 @@ FlightAeroLoads FlightCfd::loads(const FlightStep& step) {
     out.wings[side].force = l.wings[side].force;
     out.wings[side].moment = l.wings[side].moment;
   }
-  if (s_.body) spread_body_loads(predicted_, out);
+  if (s_.body) spread_body_loads(step.body_end, out);
   return out;
 }
 

@@ -51,6 +51,8 @@ void put(io::BinaryWriter& w, const StepRecord& s) {
   for (const Vec3* v : {&s.com, &s.com_velocity, &s.aero_force, &s.aero_moment, &s.body_aero_moment}) w.put(*v);
   w.put(s.thoracic_angle);
   w.put(s.abdominal_angle);
+  w.put(std::int64_t(s.coupling_iterations));
+  w.put(s.coupling_residual);
 }
 StepRecord get_step(io::BinaryReader& r) {
   StepRecord s;
@@ -58,6 +60,8 @@ StepRecord get_step(io::BinaryReader& r) {
   for (Vec3* v : {&s.com, &s.com_velocity, &s.aero_force, &s.aero_moment, &s.body_aero_moment}) *v = r.vec3();
   s.thoracic_angle = r.get<double>();
   s.abdominal_angle = r.get<double>();
+  s.coupling_iterations = int(r.get<std::int64_t>());
+  s.coupling_residual = r.get<double>();
   return s;
 }
 

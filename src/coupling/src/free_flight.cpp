@@ -65,6 +65,10 @@ void release_with_periodic_velocity(const beam::Model& m, beam::State& s, const 
 
 
 const FreeFlightParams& checked(const FreeFlightParams& P) {
+  if (P.coupling_iterations < 1 || !(P.coupling_tolerance > 0) || !(P.relaxation > 0 && P.relaxation <= 1))
+    throw InputError(fmt::format("free flight: expected coupling_iterations >= 1, coupling_tolerance > 0, relaxation "
+                                 "in (0, 1]; found {}, {}, {}",
+                                 P.coupling_iterations, P.coupling_tolerance, P.relaxation));
   if (P.steps_per_wingbeat < 8 || P.wingbeats < 1 || P.tethered_wingbeats < 0 ||
       P.tethered_wingbeats > P.wingbeats || !(P.wing_mass > 0))
     throw InputError(fmt::format(
@@ -136,21 +140,201 @@ FreeFlight::FreeFlight(const FreeFlightParams& P, const model::Planform& planfor
     WingOnBody& w = start_.wings[std::size_t(side)];
     w.kinematics = model::make_kinematics(
         flapping(P_.kinematics, current_, side == 0 ? model::WingSide::left : model::WingSide::right));
-    w.base_start = held_base(S_.s.nodes[std::size_t(S_.body.wing_base[side])]);
-    w.pose = wing_pose(*w.kinematics, 0, w.base_start);
+    w.base_end = held_base(S_.s.nodes[std::size_t(S_.body.wing_base[side])]);
+    w.pose = wing_pose(*w.kinematics, 0, w.base_end);
   }
 }
 
-// One step of the staggered coupling (Fig. 4.6).
+// One step of the coupling (Fig. 4.6): staggered, or strongly coupled by sub-iterations.
 void FreeFlight::step() {
   if (i_ == 0 || wingbeat_ended()) begin_wingbeat();
   ++i_;
-  Vec3 fa, ma, mb;
-  const beam::Loads loads = wing_loads(i_ * h_, fa, ma, mb);  // (1) predicted body, (2) wings placed, (3) loads
-  advance_body(loads);                                          // (4) the body's step
+  const double t_local = i_ * h_;
+  const beam::RigidMotion rm = beam::rigid_motion(S_.body.model, S_.s, previous_);
+  const FlightStep st = predicted_step(t_local, rm);       // (1) predicted body, (2) wings placed
+  AeroShare share;
+  beam::Loads loads = loads_of(st, aero_->loads(st), share);  // (3) loads
+  iterations_ = 1;
+  residual_ = 0;
+  if (tethered_ || P_.coupling_iterations <= 1)
+    advance_body(loads);  // (4) the body's step
+  else
+    loads = coupled_body_step(t_local, std::move(loads), share);
   previous_ = loads;
-  record_step(fa, ma, mb);
+  record_step(share);
   if (wingbeat_ended()) end_wingbeat();
+}
+
+// The body predicted at t(n+1) (Piperno & Farhat): the wing bases by the body's rigid motion, each
+// node by its own position and velocity with the rigid motion's acceleration (which keeps the
+// stiff elements' local modes out); held while tethered. The wings on it.
+FlightStep FreeFlight::predicted_step(double t_local, const beam::RigidMotion& rm) {
+  const beam::State& s = S_.s;
+  log::debug("free flight step {}: t {:.5f} s, pitch {:.2f} deg, omega ({:.2f}, {:.2f}, {:.2f}) rad/s, alpha_y {:.1f}",
+             s.step + 1, s.time + h_, beam::thoracic_angle(S_.body, s) / kDeg, rm.omega.x(),
+             rm.omega.y(), rm.omega.z(), rm.alpha.y());
+  std::array<BaseState, 2> bases;
+  for (int side = 0; side < 2; ++side) {
+    const beam::NodeState& node = s.nodes[std::size_t(S_.body.wing_base[side])];
+    bases[std::size_t(side)] = tethered_ ? held_base(node) : advance(base_start(node, rm), h_);
+  }
+  std::vector<beam::NodeState> body = s.nodes;
+  if (!tethered_)
+    for (beam::NodeState& n : body) {
+      n.x = n.x + h_ * n.v + 0.5 * h_ * h_ * rm.point_acceleration(n.x);
+      n.R = exp_so3(h_ * n.omega + 0.5 * h_ * h_ * rm.alpha) * n.R;
+    }
+  return placed_step(t_local, bases, std::move(body));
+}
+
+// The wings placed on bases at t(n+1), the body's nodes there.
+FlightStep FreeFlight::placed_step(double t_local, const std::array<BaseState, 2>& bases,
+                                   std::vector<beam::NodeState> body) {
+  FlightStep st;
+  st.t = S_.s.time;
+  st.h = h_;
+  st.tethered = tethered_;
+  st.repeatable = !tethered_ && P_.coupling_iterations > 1;
+  st.body = &S_.body;
+  st.state = &S_.s;
+  st.body_end = std::move(body);
+  st.start = &start_;
+  for (std::size_t side = 0; side < 2; ++side) {
+    WingOnBody& w = st.wings[side];
+    w.kinematics = kin_[side];
+    w.wingbeat_start = rec_.t0;
+    w.base_end = bases[side];
+    w.pose = wing_pose(*kin_[side], t_local, bases[side]);
+    poses_[side] = w.pose;
+  }
+  return st;
+}
+
+// The loads on the beam's nodes: the wings' aerodynamic loads and inertial reactions on the
+// wing-base nodes, the body's own aerodynamic loads on its nodes, gravity; `share` gets the
+// aerodynamic part (about the CoM) and the body's own pitching moment.
+beam::Loads FreeFlight::loads_of(const FlightStep& st, const FlightAeroLoads& aero, AeroShare& share) const {
+  beam::Loads loads = beam::Loads::none(S_.body.model.nodes.size());
+  loads.gravity = P_.gravity;
+  const Vec3 c = beam::centre_of_mass(S_.body.model, S_.s);
+  std::array<beam::WingBaseLoad, 2> wl;
+  share = AeroShare{};
+  for (std::size_t side = 0; side < 2; ++side) {
+    const BaseState& b = st.wings[side].base_end;
+    const beam::WingBaseLoad& a = aero.wings[side];
+    const beam::WingBaseLoad inertial = wing_inertial_load(st.wings[side].pose, b, S_.wi, P_.gravity);
+    const Mat3 JL = b.R * S_.lumped[side] * b.R.transpose();
+    wl[side].force = a.force + inertial.force;
+    wl[side].moment = a.moment + inertial.moment + JL * b.alpha + b.omega.cross(JL * b.omega);
+    share.force += a.force;
+    share.moment += (b.x - c).cross(a.force) + a.moment;
+  }
+  beam::add_wing_loads(loads, S_.body, wl);
+  for (std::size_t k = 0; k < aero.body_force.size(); ++k) {
+    loads.force[k] += aero.body_force[k];
+    loads.moment[k] += aero.body_moment[k];
+    share.force += aero.body_force[k];
+    share.body_moment += (st.body_end[k].x - c).cross(aero.body_force[k]) + aero.body_moment[k];
+  }
+  share.moment += share.body_moment;
+  return loads;
+}
+
+namespace {
+
+Eigen::VectorXd flatten(const beam::Loads& l) {
+  Eigen::VectorXd v(std::ptrdiff_t(6 * l.force.size()));
+  for (std::size_t k = 0; k < l.force.size(); ++k) {
+    v.segment<3>(std::ptrdiff_t(6 * k)) = l.force[k];
+    v.segment<3>(std::ptrdiff_t(6 * k + 3)) = l.moment[k];
+  }
+  return v;
+}
+
+void add(beam::Loads& l, const Eigen::VectorXd& v, double w) {
+  for (std::size_t k = 0; k < l.force.size(); ++k) {
+    l.force[k] += w * v.segment<3>(std::ptrdiff_t(6 * k));
+    l.moment[k] += w * v.segment<3>(std::ptrdiff_t(6 * k + 3));
+  }
+}
+
+}  // namespace
+
+// Strong coupling (Kuettler & Wall 2008): the body's step under the loads, the wings and the
+// body placed where that step put them, the aerodynamics of the same step again (repeat_step),
+// the loads there; until the loads change by less than the tolerance, each new guess the
+// Aitken-relaxed one. Returns the loads of the accepted body step.
+beam::Loads FreeFlight::coupled_body_step(double t_local, beam::Loads loads, AeroShare& share) {
+  // The release's accelerations are the rigid ones of each iterate's loads.
+  const beam::State before = S_.s;
+  const bool was_released = released_;
+  Eigen::VectorXd r_last;
+  double omega = P_.relaxation;
+  for (int k = 1;; ++k) {
+    S_.s = before;
+    released_ = was_released;
+    release_once(loads);
+    const beam::State s0 = S_.s;
+    dyn_.step(S_.s, h_, loads);
+    const beam::RigidMotion rm = beam::rigid_motion(S_.body.model, S_.s, loads);
+    std::array<BaseState, 2> bases;
+    for (int side = 0; side < 2; ++side) {
+      const beam::NodeState& n = S_.s.nodes[std::size_t(S_.body.wing_base[side])];
+      bases[std::size_t(side)] = BaseState{n.x, rm.point_velocity(n.x), rm.point_acceleration(n.x), n.R, rm.omega,
+                                           rm.alpha};
+    }
+    const beam::State s1 = S_.s;
+    S_.s = s0;  // the aerodynamics of the step from t(n)
+    const FlightStep st = placed_step(t_local, bases, s1.nodes);
+    aero_->repeat_step();
+    AeroShare fresh_share;
+    const beam::Loads fresh = loads_of(st, aero_->loads(st), fresh_share);
+    S_.s = s1;
+    const Eigen::VectorXd r = flatten(fresh) - flatten(loads);
+    residual_ = r.norm() / std::max(flatten(fresh).norm(), 1e-300);
+    iterations_ = k + 1;
+    share = fresh_share;
+    if (residual_ <= P_.coupling_tolerance) return loads;
+    if (k + 1 >= P_.coupling_iterations)
+      throw SolverError(fmt::format("free flight step {} (t = {:.6g} s): the strong coupling did not converge in {} "
+                                    "aerodynamic evaluations (load residual {:.3e} > {:.1e})",
+                                    s0.step + 1, s0.time + h_, k + 1, residual_, P_.coupling_tolerance));
+    if (k > 1) {
+      const Eigen::VectorXd dr = r - r_last;
+      if (const double dd = dr.squaredNorm(); dd > 0) omega = -omega * r_last.dot(dr) / dd;
+    }
+    add(loads, r, omega);
+    r_last = r;
+  }
+}
+
+void FreeFlight::advance_body(const beam::Loads& loads) {
+  beam::State& s = S_.s;
+  if (tethered_) {
+    // The rigid body's acceleration under this step's loads, integrated twice over the
+    // tethered wingbeat (for the periodic release velocity).
+    const beam::RigidMotion held = beam::rigid_motion(S_.body.model, s, loads);
+    rate_v_ += held.com_acceleration * h_;
+    rate_w_ += held.alpha * h_;
+    mean_v_ += rate_v_ * h_;
+    mean_w_ += rate_w_ * h_;
+    held_time_ += h_;
+    s.time += h_;
+    ++s.step;
+    return;
+  }
+  release_once(loads);
+  dyn_.step(s, h_, loads);
+}
+
+// The first free step: the periodic release velocity (FreeFlightParams::periodic_release) and
+// the rigid accelerations of the step's loads.
+void FreeFlight::release_once(const beam::Loads& loads) {
+  if (released_) return;
+  if (P_.periodic_release && held_time_ > 0)
+    release_with_periodic_velocity(S_.body.model, S_.s, -mean_v_ / held_time_, -mean_w_ / held_time_);
+  dyn_.initialize_rigid(S_.s, loads);
+  released_ = true;
 }
 
 void FreeFlight::make_wingbeat_kinematics() {
@@ -178,90 +362,7 @@ void FreeFlight::begin_wingbeat() {
   abdominal_sum_ = 0;
 }
 
-// The wings' aerodynamic loads and inertial reactions on the wing-base nodes and the body's own
-// aerodynamic loads on its nodes, with the wings placed on the body predicted at t(n+1) (held in
-// place while tethered); `aero_force` and `aero_moment` (about the CoM) are the aerodynamic
-// share, `body_moment` the body's own part of it.
-beam::Loads FreeFlight::wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment, Vec3& body_moment) {
-  const beam::State& s = S_.s;
-  beam::Loads loads = beam::Loads::none(S_.body.model.nodes.size());
-  loads.gravity = P_.gravity;
-  const Vec3 c = beam::centre_of_mass(S_.body.model, s);
-  const beam::RigidMotion rm = beam::rigid_motion(S_.body.model, s, previous_);
-  log::debug("free flight step {}: t {:.5f} s, pitch {:.2f} deg, omega ({:.2f}, {:.2f}, {:.2f}) rad/s, alpha_y {:.1f}",
-             s.step + 1, s.time + h_, beam::thoracic_angle(S_.body, s) / kDeg, rm.omega.x(),
-             rm.omega.y(), rm.omega.z(), rm.alpha.y());
-  FlightStep st;
-  st.t = s.time;
-  st.h = h_;
-  st.tethered = tethered_;
-  st.body = &S_.body;
-  st.state = &s;
-  st.start = &start_;
-  if (!tethered_) st.motion = rm;
-  std::array<BaseState, 2> base;
-  std::array<beam::WingBaseLoad, 2> inertial;
-  for (int side = 0; side < 2; ++side) {
-    const beam::NodeState& node = s.nodes[S_.body.wing_base[side]];
-    WingOnBody& w = st.wings[side];
-    w.kinematics = kin_[side];
-    w.wingbeat_start = rec_.t0;
-    w.base_start = tethered_ ? held_base(node) : base_start(node, rm);
-    base[side] = advance(w.base_start, h_);
-    w.pose = wing_pose(*kin_[side], t_local, base[side]);
-    inertial[side] = wing_inertial_load(w.pose, base[side], S_.wi, P_.gravity);
-    poses_[side] = w.pose;
-  }
-  const FlightAeroLoads aero = aero_->loads(st);
-  std::array<beam::WingBaseLoad, 2> wl;
-  aero_force = Vec3::Zero();
-  aero_moment = Vec3::Zero();
-  for (int side = 0; side < 2; ++side) {
-    const BaseState& b = base[side];
-    const beam::WingBaseLoad& a = aero.wings[side];
-    const Mat3 JL = b.R * S_.lumped[side] * b.R.transpose();
-    wl[side].force = a.force + inertial[side].force;
-    wl[side].moment = a.moment + inertial[side].moment + JL * b.alpha + b.omega.cross(JL * b.omega);
-    aero_force += a.force;
-    aero_moment += (b.x - c).cross(a.force) + a.moment;
-  }
-  beam::add_wing_loads(loads, S_.body, wl);
-  body_moment = Vec3::Zero();
-  for (std::size_t k = 0; k < aero.body_force.size(); ++k) {
-    loads.force[k] += aero.body_force[k];
-    loads.moment[k] += aero.body_moment[k];
-    aero_force += aero.body_force[k];
-    body_moment += (s.nodes[k].x - c).cross(aero.body_force[k]) + aero.body_moment[k];
-  }
-  aero_moment += body_moment;
-  return loads;
-}
-
-void FreeFlight::advance_body(const beam::Loads& loads) {
-  beam::State& s = S_.s;
-  if (tethered_) {
-    // The rigid body's acceleration under this step's loads, integrated twice over the
-    // tethered wingbeat (for the periodic release velocity).
-    const beam::RigidMotion held = beam::rigid_motion(S_.body.model, s, loads);
-    rate_v_ += held.com_acceleration * h_;
-    rate_w_ += held.alpha * h_;
-    mean_v_ += rate_v_ * h_;
-    mean_w_ += rate_w_ * h_;
-    held_time_ += h_;
-    s.time += h_;
-    ++s.step;
-    return;
-  }
-  if (!released_) {
-    if (P_.periodic_release && held_time_ > 0)
-      release_with_periodic_velocity(S_.body.model, s, -mean_v_ / held_time_, -mean_w_ / held_time_);
-    dyn_.initialize_rigid(s, loads);
-    released_ = true;
-  }
-  dyn_.step(s, h_, loads);
-}
-
-void FreeFlight::record_step(const Vec3& aero_force, const Vec3& aero_moment, const Vec3& body_moment) {
+void FreeFlight::record_step(const AeroShare& share) {
   const int n = P_.steps_per_wingbeat;
   StepRecord sr;
   sr.t = S_.s.time;
@@ -269,14 +370,16 @@ void FreeFlight::record_step(const Vec3& aero_force, const Vec3& aero_moment, co
   sr.com_velocity = beam::centre_of_mass_velocity(S_.body.model, S_.s);
   sr.thoracic_angle = beam::thoracic_angle(S_.body, S_.s);
   sr.abdominal_angle = beam::abdominal_angle(S_.body, S_.s);
-  sr.aero_force = aero_force;
-  sr.aero_moment = aero_moment;
-  sr.body_aero_moment = body_moment;
+  sr.aero_force = share.force;
+  sr.aero_moment = share.moment;
+  sr.body_aero_moment = share.body_moment;
+  sr.coupling_iterations = iterations_;
+  sr.coupling_residual = residual_;
   res_.steps.push_back(sr);
   avg_.add(beam::FlightSample{sr.t, sr.com, sr.thoracic_angle});
-  rec_.mean_aero_force += aero_force / n;
-  rec_.mean_aero_moment += aero_moment / n;
-  rec_.mean_body_aero_moment += body_moment / n;
+  rec_.mean_aero_force += share.force / n;
+  rec_.mean_aero_moment += share.moment / n;
+  rec_.mean_body_aero_moment += share.body_moment / n;
   abdominal_sum_ += sr.abdominal_angle / n;
 }
 

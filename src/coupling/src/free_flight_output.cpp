@@ -16,7 +16,7 @@ namespace flexfly::coupling {
 StepsCsv::StepsCsv(const std::string& path)
     : csv_(path, {"t_s", "com_x_m", "com_y_m", "com_z_m", "com_vx_m_per_s", "com_vy_m_per_s", "com_vz_m_per_s",
                   "thoracic_angle_deg", "abdominal_angle_deg", "aero_force_x_N", "aero_force_y_N", "aero_force_z_N",
-                  "aero_moment_y_Nm", "body_aero_moment_y_Nm"}) {}
+                  "aero_moment_y_Nm", "body_aero_moment_y_Nm", "coupling_evaluations", "coupling_residual"}) {}
 
 // A restarted flight's records first.
 void StepsCsv::begin(const FreeFlight& sim) {
@@ -29,7 +29,7 @@ void StepsCsv::write(const StepRecord& sr) {
   const Vec3& fa = sr.aero_force;
   csv_.row({sr.t, sr.com.x(), sr.com.y(), sr.com.z(), sr.com_velocity.x(), sr.com_velocity.y(),
             sr.com_velocity.z(), sr.thoracic_angle / kDeg, sr.abdominal_angle / kDeg, fa.x(), fa.y(), fa.z(),
-            sr.aero_moment.y(), sr.body_aero_moment.y()});
+            sr.aero_moment.y(), sr.body_aero_moment.y(), double(sr.coupling_iterations), sr.coupling_residual});
 }
 
 WingbeatsCsv::WingbeatsCsv(const std::string& path)

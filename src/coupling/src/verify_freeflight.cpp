@@ -88,14 +88,44 @@ double momentum_balance_error(FreeFlight& sim) {
   return err;
 }
 
+// Aerodynamic evaluations per free step and the end state, for the notes on the strong coupling.
+struct Coupling {
+  double evaluations = 0;
+  double pitch = 0;  // the last step's thoracic angle, rad
+  Vec3 com = Vec3::Zero();
+};
+Coupling coupling_of(const FreeFlight& sim) {
+  Coupling c;
+  int n = 0;
+  for (std::size_t k = std::size_t(sim.params().tethered_wingbeats * sim.params().steps_per_wingbeat);
+       k < sim.result().steps.size(); ++k, ++n)
+    c.evaluations += sim.result().steps[k].coupling_iterations;
+  c.evaluations /= std::max(n, 1);
+  c.pitch = sim.result().steps.back().thoracic_angle;
+  c.com = sim.result().steps.back().com;
+  return c;
+}
+
 CheckResult momentum_balance(const std::string& name, FreeFlight& sim, const std::string& what) {
   const double err = momentum_balance_error(sim);
+  const FreeFlightParams& p = sim.params();
   return check_max(name, err, 1e-8, "exact: Newmark's velocity update summed over the body's nodes",
                    fmt::format("{}; rigid body, 1 tethered + {} free wingbeats of {} steps, released at rest, "
-                               "controller off; |change of sum(m v) - impulse| / (h sum |F|), the largest over the "
-                               "free steps",
-                               what, sim.params().wingbeats - sim.params().tethered_wingbeats,
-                               sim.params().steps_per_wingbeat));
+                               "controller off, {}; |change of sum(m v) - impulse| / (h sum |F|), the largest over "
+                               "the free steps",
+                               what, p.wingbeats - p.tethered_wingbeats, p.steps_per_wingbeat,
+                               p.coupling_iterations > 1
+                                   ? fmt::format("strong coupling to {:.0e}: {:.2f} aerodynamic evaluations per "
+                                                 "free step",
+                                                 p.coupling_tolerance, coupling_of(sim).evaluations)
+                                   : std::string("staggered")));
+}
+
+// The strong coupling's effect: its end state against the staggered run's (reported).
+std::string strong_against_staggered(const FreeFlight& strong, const FreeFlight& staggered) {
+  const Coupling a = coupling_of(strong), b = coupling_of(staggered);
+  return fmt::format("; against the staggered run: thoracic angle at the end {:.4f} vs {:.4f} deg, CoM {:.3f} mm apart",
+                     a.pitch / kDeg, b.pitch / kDeg, (a.com - b.com).norm() * 1e3);
 }
 
 }  // namespace
@@ -128,13 +158,36 @@ std::vector<CheckResult> verify_freeflight(const SuiteOptions&) {
     FreeFlight sim(check_flight(), table41_planform());
     return momentum_balance("freeflight.momentum_balance.quasi_steady", sim, "quasi-steady wings");
   });
-  add_rows(rows, "freeflight.momentum_balance.cfd_coarse", [] {
+  add_rows(rows, "freeflight.momentum_balance.quasi_steady_strong", [] {
     FreeFlightParams p = check_flight();
-    p.wingbeats = 2;
-    const model::Planform wing = table41_planform();
-    FreeFlight sim(p, wing, std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid()));
+    p.coupling_iterations = 30;
+    p.coupling_tolerance = 1e-8;
+    FreeFlight sim(p, table41_planform());
+    CheckResult r = momentum_balance("freeflight.momentum_balance.quasi_steady_strong", sim, "quasi-steady wings");
+    FreeFlight staggered(check_flight(), table41_planform());
+    while (!staggered.finished()) staggered.step();
+    r.note += strong_against_staggered(sim, staggered);
+    return r;
+  });
+  const model::Planform wing = table41_planform();
+  FreeFlightParams cfd = check_flight();
+  cfd.wingbeats = 2;
+  add_rows(rows, "freeflight.momentum_balance.cfd_coarse", [&] {
+    FreeFlight sim(cfd, wing, std::make_unique<FlightCfd>(wing, cfd.wing_mass, flight_cfd_check_grid()));
     return momentum_balance("freeflight.momentum_balance.cfd_coarse", sim,
                             "CFD wings and body on coarse grids (flight_cfd_check_grid)");
+  });
+  add_rows(rows, "freeflight.momentum_balance.cfd_coarse_strong", [&] {
+    FreeFlightParams p = cfd;
+    p.coupling_iterations = 20;
+    p.coupling_tolerance = 1e-4;
+    FreeFlight sim(p, wing, std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid()));
+    CheckResult r = momentum_balance("freeflight.momentum_balance.cfd_coarse_strong", sim,
+                                     "CFD wings and body on coarse grids (flight_cfd_check_grid)");
+    FreeFlight staggered(cfd, wing, std::make_unique<FlightCfd>(wing, cfd.wing_mass, flight_cfd_check_grid()));
+    while (!staggered.finished()) staggered.step();
+    r.note += strong_against_staggered(sim, staggered);
+    return r;
   });
   return rows;
 }

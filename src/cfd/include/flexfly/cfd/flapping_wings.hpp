@@ -132,6 +132,17 @@ public:
   // The background's uniform core (m, global): where the wings may move at the core's spacing.
   const overset::BackgroundSettings& background() const { return background_; }
 
+  // Where a step starts, for a coupling that repeats it with the grids placed anew (strong
+  // coupling); repeat_step() returns there (fluid state, grids, history), so that step() can be
+  // taken again.
+  struct StepStart {
+    fluid::FluidSolver::Snapshot fluid;
+    std::size_t history = 0;
+    int steps = 0;
+  };
+  StepStart step_start() const { return {solver().snapshot(), history_.size(), steps_}; }
+  void repeat_step(const StepStart& start);
+
   const std::vector<FlappingSample>& history() const { return history_; }
   const FlappingSample& latest() const { return history_.back(); }
   const std::vector<PrescribedWingMotion>& wings() const { return wings_; }

@@ -21,13 +21,13 @@
 namespace flexfly::coupling {
 
 // One wing at one step: its kinematics of the wingbeat (time counted from the wingbeat's
-// start), its base's motion over the step (detail::advance(base_start, h) is the base at
-// t(n+1)) and its pose at t(n+1).
+// start), its base's state at t(n+1) (position, velocity, acceleration, turn, angular velocity
+// and acceleration) and its pose there.
 struct WingOnBody {
   std::shared_ptr<const model::Kinematics> kinematics;
-  double wingbeat_start = 0;     // s
-  detail::BaseState base_start;  // at t(n)
-  Pose pose;                     // at t(n+1)
+  double wingbeat_start = 0;   // s
+  detail::BaseState base_end;  // at t(n+1)
+  Pose pose;                   // at t(n+1)
 };
 
 // The flight at t = 0: the body as built, the first wingbeat's kinematics on the bases held
@@ -42,10 +42,11 @@ struct FlightStep {
   double t = 0;  // t(n), s
   double h = 0;  // the step, s
   bool tethered = false;
+  bool repeatable = false;  // the coupling may repeat this step (repeat_step)
   std::array<WingOnBody, 2> wings;  // left, right
   const beam::HawkmothBody* body = nullptr;
-  const beam::State* state = nullptr;  // the body at t(n)
-  beam::RigidMotion motion;            // the body's rigid motion at t(n) (at rest when tethered)
+  const beam::State* state = nullptr;     // the body at t(n)
+  std::vector<beam::NodeState> body_end;  // its nodes at t(n+1), predicted or a coupling iterate
   const FlightStart* start = nullptr;
 };
 
@@ -61,6 +62,9 @@ public:
   virtual ~FlightAerodynamics() = default;
   // Called once per step, in order; throws SolverError (naming the step) when it fails.
   virtual FlightAeroLoads loads(const FlightStep& step) = 0;
+  // The next loads() computes the last step again, from t(n), with the grids placed anew (the
+  // strong coupling's sub-iterations).
+  virtual void repeat_step() {}
   virtual std::string name() const = 0;
 };
 

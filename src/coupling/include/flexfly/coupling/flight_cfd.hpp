@@ -30,12 +30,13 @@
 namespace flexfly::coupling {
 
 // A wing's kinematics on a moving base: the pose at time t (s) of the wingbeat's kinematics at
-// t - wingbeat_start, turned and carried by the base's motion from t(n) (detail::advance). The
-// coupling sets it before every step.
+// t - wingbeat_start, turned and carried by the base, whose state at t_end is given and which
+// moves with constant accelerations about it (detail::advance; exact at t_end, where the grid is
+// placed, and the rates there are the base's). The coupling sets it before every step.
 class CarriedKinematics final : public model::Kinematics {
 public:
   void set(std::shared_ptr<const model::Kinematics> wingbeat, double wingbeat_start, const detail::BaseState& base,
-           double t_n);
+           double t_end);
   Pose pose(double t) const override;
   model::StrokeAngles angles(double t) const override;
   double period() const override;
@@ -44,7 +45,7 @@ public:
 
 private:
   std::shared_ptr<const model::Kinematics> k_;
-  double t0_ = 0, tn_ = 0;
+  double t0_ = 0, tend_ = 0;
   detail::BaseState base_{};
 };
 
@@ -85,6 +86,7 @@ public:
 private:
   void start(const FlightStep& step);
   void place_body(const FlightStep& step);
+  void repeat_step() override { repeat_ = true; }
   void check_core(double t) const;
   std::vector<Vec3> body_nodes(const std::vector<beam::NodeState>& axis) const;
   void spread_body_loads(const std::vector<beam::NodeState>& nodes, FlightAeroLoads& out) const;
@@ -95,8 +97,9 @@ private:
   std::array<std::shared_ptr<CarriedKinematics>, 2> carried_;
   std::optional<overset::BodyGridGenerator> body_grid_;
   const beam::HawkmothBody* body_ = nullptr;
-  std::vector<beam::NodeState> predicted_;  // the body's nodes at t(n+1)
   std::unique_ptr<cfd::FlappingWingsCfd> cfd_;
+  cfd::FlappingWingsCfd::StepStart step_start_;
+  bool repeat_ = false;
   std::vector<cfd::FlappingSample> earlier_;
 };
 

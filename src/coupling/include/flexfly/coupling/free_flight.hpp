@@ -24,6 +24,8 @@ struct StepRecord {
   Vec3 aero_force = Vec3::Zero();                  // wings and body, N
   Vec3 aero_moment = Vec3::Zero();                 // wings and body, about the CoM, N m
   Vec3 body_aero_moment = Vec3::Zero();            // the body's own share of it
+  int coupling_iterations = 1;                     // aerodynamic evaluations (1: staggered)
+  double coupling_residual = 0;                    // the strong coupling's last load residual
 };
 
 struct WingbeatRecord {
@@ -103,9 +105,17 @@ public:
 private:
   void begin_wingbeat();
   void make_wingbeat_kinematics();
-  beam::Loads wing_loads(double t_local, Vec3& aero_force, Vec3& aero_moment, Vec3& body_moment);
+  struct AeroShare {
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero(), body_moment = Vec3::Zero();
+  };
+  FlightStep predicted_step(double t_local, const beam::RigidMotion& rm);
+  FlightStep placed_step(double t_local, const std::array<detail::BaseState, 2>& bases,
+                         std::vector<beam::NodeState> body);
+  beam::Loads loads_of(const FlightStep& st, const FlightAeroLoads& aero, AeroShare& share) const;
+  beam::Loads coupled_body_step(double t_local, beam::Loads loads, AeroShare& share);
   void advance_body(const beam::Loads& loads);
-  void record_step(const Vec3& aero_force, const Vec3& aero_moment, const Vec3& body_moment);
+  void release_once(const beam::Loads& loads);
+  void record_step(const AeroShare& share);
   void end_wingbeat();
 
   FreeFlightParams P_;
@@ -126,6 +136,8 @@ private:
   beam::Loads previous_;
   std::unique_ptr<FlightAerodynamics> aero_;
   FlightStart start_;
+  int iterations_ = 1;    // aerodynamic evaluations of the last step
+  double residual_ = 0;   // its strong coupling's last load residual
   // The release after the tethered wingbeats (FreeFlightParams::periodic_release).
   bool released_ = false;
   Vec3 rate_v_ = Vec3::Zero(), rate_w_ = Vec3::Zero(), mean_v_ = Vec3::Zero(), mean_w_ = Vec3::Zero();

@@ -62,6 +62,13 @@ struct FreeFlightParams {
   int free_trim_wingbeats = 5;
   int free_trim_iterations = 2;
   bool controller = true;
+  // Coupling of the free steps: 1 = staggered (the thesis's, one aerodynamic evaluation per
+  // step); more = strong coupling, at most this many evaluations per step, until the loads on
+  // the beam change by less than `coupling_tolerance` (relative), Aitken-relaxed from
+  // `relaxation`.
+  int coupling_iterations = 1;
+  double coupling_tolerance = 1e-3;
+  double relaxation = 0.5;
   // Open-loop changes of the kinematic parameters per wingbeat (positional offset, feathering
   // offset, stroke plane, frequency; rad, rad, rad, Hz), added to the baseline (and to the
   // controller's output); wingbeat i uses entry i, missing entries are zero. For response
