@@ -1,6 +1,7 @@
 # coupling/: the time loops that combine solvers: free flight of the beam body with
 # quasi-steady wings and the PD controller; the flexible revolving wing (shell + CFD).
 add_library(flexfly_coupling
+  src/blended_kinematics.cpp
   src/flight_aerodynamics.cpp
   src/flight_cfd.cpp
   src/flight_checkpoint.cpp
@@ -31,7 +32,9 @@ flexfly_add_test(NAME coupling_fsi_tests SOURCES tests/revolving_fsi_test.cpp
 # The CFD free flight on coarse grids (verify-labelled, as the FSI runs above).
 flexfly_add_test(NAME coupling_flight_cfd_tests SOURCES tests/flight_cfd_test.cpp
   LIBS flexfly_coupling LABELS verify)
-# Check 6, quick variant (verify_coupling): 20 wingbeats, 40 steps each; the fsi suite's quick rows.
+# Check 6, quick variant (verify_coupling): 20 wingbeats, 40 steps each; the fsi and freeflight suites'
+# quick rows.
 flexfly_add_test(NAME coupling_verify_tests SOURCES tests/free_flight_verify_test.cpp
   tests/fsi_verify_test.cpp
+  tests/freeflight_verify_test.cpp
   LIBS flexfly_coupling LABELS verify)

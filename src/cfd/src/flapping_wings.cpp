@@ -133,7 +133,7 @@ FlappingWingsCfd::FlappingWingsCfd(const model::Planform& planform, std::vector<
   for (int b : wing_blocks_) wing_cells += solver().block(b).interior_cells();
   log::info("cfd: {} flapping wing{}{}, Re = {:.0f}, f = {:.4g} Hz, {} steps per wingbeat; wing grids {} cells, "
             "{}background {} cells",
-            wings_.size(), wings_.size() > 1 ? "s" : "", body_ ? " and a fixed body" : "", scales_.reynolds(),
+            wings_.size(), wings_.size() > 1 ? "s" : "", body_ ? " and a body" : "", scales_.reynolds(),
             1 / period_, s_.steps_per_wingbeat, wing_cells,
             body_ ? fmt::format("body {} cells, ", solver().block(body_block_).interior_cells()) : "",
             solver().block(background_block_).interior_cells());

@@ -86,6 +86,12 @@ coupling::FreeFlightParams free_flight_params(const io::Case& c) {
            fmt::format("at most {} steps in all (freeflight.wingbeats = {} times steps per wingbeat)", kMaxSteps,
                        p.wingbeats),
            fmt::format("{}, {} steps", p.steps_per_wingbeat, steps));
+  p.kinematics_blend = c.real("freeflight.kinematics_blend");
+  if (c.string("aero") == "cfd" && p.kinematics_blend == 0 && p.controller)
+    c.fail("freeflight.kinematics_blend",
+           "> 0 for a CFD free flight under the controller (the wing grids cannot jump with the kinematics; the "
+           "CFD cases set 0.2)",
+           "0");
   p.coupling_iterations = int(c.integer("freeflight.coupling_iterations"));
   p.coupling_tolerance = c.real("freeflight.coupling_tolerance");
   p.relaxation = c.real("freeflight.relaxation");

@@ -34,6 +34,12 @@ void add_freeflight_body_keys(io::Schema& s) {
   s.real("freeflight.relaxation", 0.5, "-", "Strong coupling: the first relaxation factor of each step (Aitken after).")
       .positive()
       .at_most(1);
+  s.real("freeflight.kinematics_blend", 0.0, "-",
+         "The first this fraction of a wingbeat whose kinematics changed (the controller's, or open-loop "
+         "changes) blends the last wingbeat's wing pose into the new one, so that pose and rates stay "
+         "continuous; 0: the new kinematics at once (the pose jumps by the change, which the CFD's wing "
+         "grids cannot follow: aero = cfd needs > 0, the CFD cases set 0.2).")
+      .range(0, 1);
   s.integer("freeflight.checkpoint_steps", 100, "-",
             "Write checkpoint.flight (and a CFD flight's checkpoint.chk beside it) every this many steps "
             "and at the end; 0: at the end only.")

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "flexfly/core/error.hpp"
@@ -131,6 +132,7 @@ void FlightCfd::start(const FlightStep& step) {
   }
   cfd::FlappingCfdSettings cs = s_.cfd;
   cs.wingbeats = std::numeric_limits<double>::max();  // the flight decides when it ends
+  cs.steps_per_wingbeat = std::max(8, int(std::lround(s0.wings[0].kinematics->period() / step.h)));
   cfd_ = std::make_unique<cfd::FlappingWingsCfd>(planform_, std::move(wings), std::move(grid), s_.rho, s_.nu, cs,
                                                  earlier_);
 }

@@ -114,6 +114,7 @@ void write_flight_checkpoint(const std::string& path, const FlightCheckpoint& c)
   put_all(w, s.result.beats, [&](const WingbeatRecord& x) { put(w, x); });
   put(w, s.baseline);
   put(w, s.current);
+  put(w, s.last);
   w.put(Vec3(s.pd_integral));
   w.put(std::int64_t(s.beat));
   w.put(std::int64_t(s.step_in_wingbeat));
@@ -156,6 +157,7 @@ FlightCheckpoint read_flight_checkpoint(const std::string& path, std::size_t nod
   for (std::uint64_t k = count(r, big); k > 0; --k) s.result.beats.push_back(get_beat(r));
   s.baseline = get_beat_kinematics(r);
   s.current = get_beat_kinematics(r);
+  s.last = get_beat_kinematics(r);
   s.pd_integral = r.vec3();
   s.beat = int(r.get<std::int64_t>());
   s.step_in_wingbeat = int(r.get<std::int64_t>());

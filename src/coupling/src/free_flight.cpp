@@ -10,6 +10,7 @@
 #include "flexfly/beam/wing_loads.hpp"
 #include "flexfly/core/error.hpp"
 #include "flexfly/core/log.hpp"
+#include "flexfly/coupling/blended_kinematics.hpp"
 #include "flexfly/coupling/free_flight_output.hpp"
 #include "flexfly/model/fourier_outline.hpp"
 #include "flexfly/model/planform_builders.hpp"
@@ -65,6 +66,8 @@ void release_with_periodic_velocity(const beam::Model& m, beam::State& s, const 
 
 
 const FreeFlightParams& checked(const FreeFlightParams& P) {
+  if (!(P.kinematics_blend >= 0 && P.kinematics_blend <= 1))
+    throw InputError(fmt::format("free flight: kinematics_blend must be in [0, 1] (found {})", P.kinematics_blend));
   if (P.coupling_iterations < 1 || !(P.coupling_tolerance > 0) || !(P.relaxation > 0 && P.relaxation <= 1))
     throw InputError(fmt::format("free flight: expected coupling_iterations >= 1, coupling_tolerance > 0, relaxation "
                                  "in (0, 1]; found {}, {}, {}",
@@ -337,11 +340,20 @@ void FreeFlight::release_once(const beam::Loads& loads) {
   released_ = true;
 }
 
+// The wingbeat's kinematics; with kinematics_blend, the first part of a wingbeat whose
+// kinematics changed blends from the last wingbeat's.
 void FreeFlight::make_wingbeat_kinematics() {
-  kin_ = {std::shared_ptr<const model::Kinematics>(
-              model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::left))),
-          std::shared_ptr<const model::Kinematics>(
-              model::make_kinematics(flapping(P_.kinematics, current_, model::WingSide::right)))};
+  for (int side = 0; side < 2; ++side) {
+    const model::WingSide w = side == 0 ? model::WingSide::left : model::WingSide::right;
+    std::shared_ptr<const model::Kinematics> k = model::make_kinematics(flapping(P_.kinematics, current_, w));
+    const bool changed = beat_ > 0 && (last_.frequency != current_.frequency || last_.stroke_plane != current_.stroke_plane ||
+                                       last_.positional_offset != current_.positional_offset ||
+                                       last_.feathering_offset != current_.feathering_offset);
+    if (P_.kinematics_blend > 0 && changed)
+      k = std::make_shared<BlendedKinematics>(model::make_kinematics(flapping(P_.kinematics, last_, w)), k,
+                                              P_.kinematics_blend / current_.frequency);
+    kin_[std::size_t(side)] = std::move(k);
+  }
 }
 
 void FreeFlight::begin_wingbeat() {
@@ -395,6 +407,7 @@ void FreeFlight::end_wingbeat() {
   beam::KinematicsChange d;
   if (P_.controller && !tethered_) d = pd_.update(a);
   ++beat_;
+  last_ = current_;
   const std::size_t next = static_cast<std::size_t>(beat_);
   const Eigen::Vector4d o = next < P_.open_loop_changes.size() ? P_.open_loop_changes[next] : Eigen::Vector4d::Zero();
   current_ = BeatKinematics{baseline_.frequency + d.frequency + o(3), baseline_.stroke_plane + d.stroke_plane_angle + o(2),
@@ -410,6 +423,7 @@ FreeFlight::Snapshot FreeFlight::snapshot() const {
   s.result = res_;
   s.baseline = baseline_;
   s.current = current_;
+  s.last = last_;
   s.pd_integral = pd_.integral();
   s.beat = beat_;
   s.step_in_wingbeat = i_;
@@ -438,6 +452,7 @@ void FreeFlight::restore(const Snapshot& s) {
   res_ = s.result;
   baseline_ = s.baseline;
   current_ = s.current;
+  last_ = s.last;
   pd_.set_integral(s.pd_integral);
   beat_ = s.beat;
   i_ = s.step_in_wingbeat;

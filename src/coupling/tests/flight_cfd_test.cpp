@@ -11,6 +11,7 @@
 #include "flexfly/beam/measures.hpp"
 #include "flexfly/core/rotation.hpp"
 #include "flexfly/core/units.hpp"
+#include "flexfly/coupling/blended_kinematics.hpp"
 #include "flexfly/coupling/flight_cfd.hpp"
 #include "flexfly/coupling/flight_checkpoint.hpp"
 #include "flexfly/coupling/free_flight.hpp"
@@ -152,4 +153,25 @@ TEST(FlightCfd, RestartFromItsCheckpointsContinuesBitForBit) {
     EXPECT_EQ(resumed.state().nodes[k].x, straight.state().nodes[k].x) << "node " << k;
   EXPECT_EQ(resumed.result().steps.back().aero_force, straight.result().steps.back().aero_force);
   EXPECT_EQ(cfd->cfd().steps(), 30);
+}
+
+TEST(BlendedKinematics, JoinsTheLastWingbeatToTheNextWithoutAJump) {
+  // A new positional offset (3 deg) and stroke plane (2 deg): at the wingbeat's start the pose is
+  // the last wingbeat's end, after the blend the new kinematics'; the angular velocity is the
+  // rate of the rotation throughout.
+  const model::FlappingParams a = model::harmonic_flapping(29.0, 1.71, 0.0, std::numbers::pi / 2, -50.0 * kDeg);
+  model::FlappingParams b = model::harmonic_flapping(31.0, 1.71, 2.0 * kDeg, std::numbers::pi / 2, -50.0 * kDeg);
+  b.phi.a0 += 2 * 3.0 * kDeg;
+  const std::shared_ptr<const model::Kinematics> ka = model::make_kinematics(a), kb = model::make_kinematics(b);
+  const double T = kb->period(), d = 0.2 * T;
+  const BlendedKinematics k(ka, kb, d);
+  EXPECT_LT((k.pose(0).rotation - ka->pose(ka->period()).rotation).norm(), 1e-12);
+  EXPECT_LT((k.pose(0).omega - ka->pose(ka->period()).omega).norm(), 1e-6 * ka->pose(ka->period()).omega.norm());
+  EXPECT_LT((k.pose(d).rotation - kb->pose(d).rotation).norm(), 1e-12);
+  EXPECT_GT((ka->pose(ka->period()).rotation - kb->pose(0).rotation).norm(), 0.03);  // the jump it avoids
+  for (double t : {0.03 * T, 0.1 * T, 0.17 * T}) {
+    const double e = 1e-6 * T;
+    const Vec3 w_fd = log_so3(k.pose(t + e).rotation * k.pose(t - e).rotation.transpose()) / (2 * e);
+    EXPECT_LT((k.pose(t).omega - w_fd).norm(), 1e-6 * w_fd.norm()) << "t/T " << t / T;
+  }
 }

@@ -72,7 +72,7 @@ public:
   struct Snapshot {
     beam::State state;
     FreeFlightResult result;
-    detail::BeatKinematics baseline{}, current{};
+    detail::BeatKinematics baseline{}, current{}, last{};
     Eigen::Vector3d pd_integral = Eigen::Vector3d::Zero();
     int beat = 0, step_in_wingbeat = 0;
     bool tethered = false, released = false;
@@ -123,6 +123,7 @@ private:
   beam::Dynamics dyn_;
   FreeFlightResult res_;
   detail::BeatKinematics baseline_, current_;
+  detail::BeatKinematics last_{};  // the wingbeat before the current one
   beam::PdController pd_;
   // The wingbeat in progress.
   int beat_ = 0, i_ = 0;

@@ -67,6 +67,11 @@ struct FreeFlightParams {
   // the beam change by less than `coupling_tolerance` (relative), Aitken-relaxed from
   // `relaxation`.
   int coupling_iterations = 1;
+  // The first this fraction of a wingbeat whose kinematics changed blends the previous
+  // wingbeat's pose into the new (blended_kinematics.hpp); 0: the new kinematics at once (a jump
+  // of the pose by the change of the positional offset or stroke plane, which a fluid grid cannot
+  // follow: the CFD cases set 0.2).
+  double kinematics_blend = 0;
   double coupling_tolerance = 1e-3;
   double relaxation = 0.5;
   // Open-loop changes of the kinematic parameters per wingbeat (positional offset, feathering
