@@ -46,8 +46,14 @@ for s in ${studies[*]}; do
   case $s in
     a) run freeflight-cfd cases/freeflight-cfd.toml ;;
     b)
-      for f in 0 15 -15; do
-        run "tethered-flexion_$f" cases/freeflight-cfd-tethered-flexion.toml --set freeflight.abdominal_flexion=$f
+      # The bent bodies fly the straight body's kinematics (a trim of each would cancel the moment).
+      run tethered-flexion_0 cases/freeflight-cfd-tethered-flexion.toml
+      row=$(sed -n 2p "$out/tethered-flexion_0/free_flight_wingbeats.csv")
+      kin=(--set freeflight.trim=false --set freeflight.free_trim=false
+           --set flapping.frequency="$(cut -d, -f5 <<< "$row")" --set flapping.stroke_plane="$(cut -d, -f6 <<< "$row")"
+           --set flapping.positional_offset="$(cut -d, -f7 <<< "$row")")
+      for f in 15 -15; do
+        run "tethered-flexion_$f" cases/freeflight-cfd-tethered-flexion.toml --set freeflight.abdominal_flexion=$f "${kin[@]}"
       done
       for f in 15 -15; do
         run "freeflight-cfd-flexion_$f" cases/freeflight-cfd.toml --set freeflight.abdominal_flexion=$f
