@@ -72,6 +72,20 @@ FlappingGrid flapping_grid_level(const std::string& name) {
   return g;
 }
 
+FlappingGrid flapping_check_grid() {
+  FlappingGrid g;
+  g.wing.points_around = 25;
+  g.wing.points_normal = 11;
+  g.wing.points_span = 9;
+  g.wing.edge_cells = 3;
+  g.wing.first_spacing = 5e-3;
+  g.wing.outer_distance = 1.0;
+  g.background_spacing = 0.6;
+  g.background_ratio = 1.5;
+  g.far_field = 1.5;
+  return g;
+}
+
 double stroke_amplitude(const model::Kinematics& k) {
   const double T = k.period();
   double lo = 1e300, hi = -1e300;

@@ -35,15 +35,7 @@ cfd::FlappingWing wing(model::WingSide side) {
 
 cfd::FlappingCfdSettings small() {
   cfd::FlappingCfdSettings s;
-  s.grid.wing.points_around = 25;
-  s.grid.wing.points_normal = 11;
-  s.grid.wing.points_span = 9;
-  s.grid.wing.edge_cells = 3;
-  s.grid.wing.first_spacing = 5e-3;
-  s.grid.wing.outer_distance = 1.0;
-  s.grid.background_spacing = 0.6;
-  s.grid.background_ratio = 1.5;
-  s.grid.far_field = 1.5;
+  s.grid = cfd::flapping_check_grid();
   s.steps_per_wingbeat = 20;
   s.wingbeats = 4.0 / 20;
   s.max_subiterations = 6;

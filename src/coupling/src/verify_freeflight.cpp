@@ -132,18 +132,9 @@ std::string strong_against_staggered(const FreeFlight& strong, const FreeFlight&
 
 FlightCfdSettings flight_cfd_check_grid() {
   FlightCfdSettings s;
-  cfd::FlappingCfdSettings& c = s.cfd;
-  c.grid.wing.points_around = 25;
-  c.grid.wing.points_normal = 11;
-  c.grid.wing.points_span = 9;
-  c.grid.wing.edge_cells = 3;
-  c.grid.wing.first_spacing = 5e-3;
-  c.grid.wing.outer_distance = 1.0;
-  c.grid.background_spacing = 0.6;
-  c.grid.background_ratio = 1.5;
-  c.grid.background_margin = 0.6;
-  c.grid.far_field = 1.5;
-  c.max_subiterations = 6;
+  s.cfd.grid = cfd::flapping_check_grid();
+  s.cfd.grid.background_margin = 0.6;  // c_m: room for the free wingbeat's drift
+  s.cfd.max_subiterations = 6;
   s.body_grid.points_around = 17;
   s.body_grid.points_normal = 9;
   s.body_grid.points_axial = 17;

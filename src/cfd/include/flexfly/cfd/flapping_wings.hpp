@@ -89,6 +89,9 @@ struct FlappingSample {
 
 // Grid levels "coarse", "medium", "fine" (the revolving wing's sequence); InputError otherwise.
 FlappingGrid flapping_grid_level(const std::string& name);
+// The small grids of the quick flapping checks and the coupled-run tests (wing grid 24 x 10 x 8
+// cells, background spacing 0.6 c_m, far field 1.5 R): they test the coupling, not the flow.
+FlappingGrid flapping_check_grid();
 
 // Peak-to-peak positional angle Phi of one wingbeat (rad) and the reference velocity of the
 // fluid solver U_ref = 2 Phi R f, the mean wingtip speed (design notes 3).
@@ -135,11 +138,7 @@ public:
   // Where a step starts, for a coupling that repeats it with the grids placed anew (strong
   // coupling); repeat_step() returns there (fluid state, grids, history), so that step() can be
   // taken again.
-  struct StepStart {
-    fluid::FluidSolver::Snapshot fluid;
-    std::size_t history = 0;
-    int steps = 0;
-  };
+  using StepStart = cfd::StepStart;
   StepStart step_start() const { return {solver().snapshot(), history_.size(), steps_}; }
   void repeat_step(const StepStart& start);
 

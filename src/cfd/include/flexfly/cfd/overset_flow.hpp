@@ -41,6 +41,14 @@ struct OversetTimings {
   double interpolation_seconds = 0;  // wall time spent setting q_f
 };
 
+// Where a physical step starts, for a coupling that repeats the step with its grids placed anew
+// (strong coupling): the fluid state and grids, and the simulation's sample and step counts.
+struct StepStart {
+  fluid::FluidSolver::Snapshot fluid;
+  std::size_t history = 0;
+  int steps = 0;
+};
+
 class OversetFlow {
 public:
   explicit OversetFlow(fluid::FluidSettings fluid, OversetFlowSettings s = {});

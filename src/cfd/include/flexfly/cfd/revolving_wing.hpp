@@ -121,11 +121,7 @@ public:
 
   // Where a step starts, for a coupling that repeats it with another wing shape; repeat_step()
   // returns there (fluid state, grids, history), so that step() can be taken again.
-  struct StepStart {
-    fluid::FluidSolver::Snapshot fluid;
-    std::size_t history = 0;
-    int steps = 0;
-  };
+  using StepStart = cfd::StepStart;
   StepStart step_start() const { return {solver().snapshot(), history_.size(), steps_}; }
   void repeat_step(const StepStart& start);
 
