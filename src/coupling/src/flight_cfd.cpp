@@ -64,7 +64,8 @@ AxisReference axis_reference(const beam::HawkmothBody& body) {
 
 }  // namespace
 
-overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::vector<beam::NodeState>& nodes) {
+overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::vector<beam::NodeState>& nodes,
+                                    double smoothing) {
   const AxisReference ref = axis_reference(body);
   const std::size_t n = ref.s.size();
   if (nodes.size() < n)
@@ -75,8 +76,8 @@ overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::v
     x[k] = nodes[k].x;
     G[k] = nodes[k].R * ref.frame[k];
   }
-  return [ref, x, G](double xb) {
-    const double s = ref.thorax_centre - xb;
+  // The axis point and the frame interpolated between the nodes (straight beyond the ends).
+  auto at = [ref, x, G](double s) {
     overset::CentrelinePoint c;
     const std::size_t last = ref.s.size() - 1;
     if (s <= 0) {
@@ -91,6 +92,21 @@ overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::v
       c.position = (1 - tau) * x[a] + tau * x[a + 1];
       c.frame = G[a] * exp_so3(tau * log_so3(G[a].transpose() * G[a + 1]));
     }
+    return c;
+  };
+  const double thorax_centre = ref.thorax_centre;
+  if (!(smoothing > 0)) return [at, thorax_centre](double xb) { return at(thorax_centre - xb); };
+  // The frame averaged over the arc [s - L/2, s + L/2] (the mean of the rotations relative to
+  // the frame at s, 21 points): a kink of the axis by theta turns the sections over L instead
+  // of at a node, so that sections r from the axis stay apart where r theta < L.
+  return [at, thorax_centre, smoothing](double xb) {
+    const double s = thorax_centre - xb;
+    overset::CentrelinePoint c = at(s);
+    constexpr int samples = 21;
+    Vec3 mean = Vec3::Zero();
+    for (int k = 0; k < samples; ++k)
+      mean += log_so3(c.frame.transpose() * at(s + smoothing * (double(k) / (samples - 1) - 0.5)).frame) / samples;
+    c.frame = c.frame * exp_so3(mean);
     return c;
   };
 }
@@ -125,7 +141,7 @@ void FlightCfd::start(const FlightStep& step) {
   if (s_.body) {
     body_grid_.emplace(flight_body_model(body_->params), s_.body_grid);
     cfd::BodyGrid b;
-    b.grid = body_grid_->generate(beam_centreline(*body_, s0.state.nodes));
+    b.grid = body_grid_->generate(beam_centreline(*body_, s0.state.nodes, bend_smoothing()));
     b.frame = beam::body_frame(*body_, s0.state);
     b.origin = beam::centre_of_mass(body_->model, s0.state);
     grid = std::move(b);
@@ -142,9 +158,12 @@ void FlightCfd::place_body(const FlightStep& step) {
   if (!s_.body) return;
   beam::State s = *step.state;
   s.nodes = step.body_end;
-  cfd_->set_body(body_grid_->generate(beam_centreline(*body_, step.body_end)).x, beam::body_frame(*body_, s),
+  cfd_->set_body(body_grid_->generate(beam_centreline(*body_, step.body_end, bend_smoothing())).x,
+                 beam::body_frame(*body_, s),
                  beam::centre_of_mass(body_->model, s));
 }
+
+double FlightCfd::bend_smoothing() const { return s_.bend_smoothing * body_grid_->profile().max_diameter(); }
 
 // Every moving grid inside the background's uniform core at t.
 void FlightCfd::check_core(double t) const {

@@ -175,3 +175,22 @@ TEST(BlendedKinematics, JoinsTheLastWingbeatToTheNextWithoutAJump) {
     EXPECT_LT((k.pose(t).omega - w_fd).norm(), 1e-6 * w_fd.norm()) << "t/T " << t / T;
   }
 }
+
+TEST(BeamCentreline, SmoothedBendKeepsTheBentBodysCellsPositive) {
+  // The +-15 deg abdominal flexion bends the axis at the middle joint element: turned there, the
+  // body grid's outer sections cross (negative cells); turned over one body diameter they do not.
+  for (double flexion : {15 * kDeg, -15 * kDeg}) {
+    beam::HawkmothBodyParams p;
+    p.abdominal_flexion = flexion;
+    const beam::HawkmothBody b = beam::build_hawkmoth_body(p);
+    const beam::State s = beam::initial_state(b.model);
+    const overset::BodyGridGenerator g(flight_body_model(p));
+    auto smallest = [](const overset::Block& grid) {
+      double v = 1;
+      for (double c : overset::cell_volumes(grid)) v = std::min(v, c);
+      return v;
+    };
+    EXPECT_LT(smallest(g.generate(beam_centreline(b, s.nodes))), 0);
+    EXPECT_GT(smallest(g.generate(beam_centreline(b, s.nodes, g.profile().max_diameter()))), 0);
+  }
+}

@@ -58,13 +58,20 @@ model::BodyModel flight_body_model(const beam::HawkmothBodyParams& p);
 // coordinate s = s_c - x from the head's front node (s_c: the thorax centre's), linear between
 // the axis nodes `nodes`, and its frame R_k G_k interpolated on SO(3), G_k the section's frame
 // in the body as built (the thoracic pitch, the static abdominal flexion behind the middle joint
-// element); beyond the end nodes, straight along their frames.
-overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::vector<beam::NodeState>& nodes);
+// element); beyond the end nodes, straight along their frames. `smoothing` > 0 (m): each frame
+// averaged over that much arc around its point, so that a bend at the joint turns the grid's
+// sections over that length (the body grid's outer sections would cross at a kink).
+overset::Centreline beam_centreline(const beam::HawkmothBody& body, const std::vector<beam::NodeState>& nodes,
+                                    double smoothing = 0);
 
 struct FlightCfdSettings {
   cfd::FlappingCfdSettings cfd;  // grids and solver; the flight sets the time step per wingbeat
   bool body = true;              // the body in the flow (false: the wings alone)
   overset::BodyGridSettings body_grid;
+  // The arc over which the body grid's sections turn where the axis bends (beam_centreline), in
+  // the body's largest diameters: a bend theta keeps cells r from the axis positive for
+  // r theta < this length (1 diameter: 38 deg at the default grid's outer face, 15 mm out).
+  double bend_smoothing = 1.0;
   double rho = 1.225, nu = 1.5e-5;  // air (kg/m^3, m^2/s)
 };
 
@@ -88,6 +95,7 @@ private:
   void place_body(const FlightStep& step);
   void repeat_step() override { repeat_ = true; }
   void check_core(double t) const;
+  double bend_smoothing() const;  // m
   std::vector<Vec3> body_nodes(const std::vector<beam::NodeState>& axis) const;
   void spread_body_loads(const std::vector<beam::NodeState>& nodes, FlightAeroLoads& out) const;
 
