@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -191,7 +192,8 @@ int run_free_flight_case(const io::Case& c, const std::string& file, const std::
         "cfd free flight", p.wingbeats / sim.baseline_frequency(), sim.state().time, [](const coupling::FreeFlight& s) {
           const coupling::StepRecord& q = s.latest();
           return std::pair{q.t, fmt::format("wingbeat {}, F_z {:.4g} mN, pitch {:.2f} deg",
-                                            s.result().beats.size() + 1, q.aero_force.z() * 1e3,
+                                            std::min(s.result().beats.size() + 1, std::size_t(s.params().wingbeats)),
+                                            q.aero_force.z() * 1e3,
                                             q.thoracic_angle / kDeg)};
         }));
   const StopOnSignal stop;
