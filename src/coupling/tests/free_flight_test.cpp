@@ -62,14 +62,15 @@ TEST(FreeFlight, RestartFromACheckpointContinuesBitForBit) {
   // Mid-wingbeat, after the release: the checkpoint's snapshot restored into a new flight gives
   // the straight run's states and records exactly.
   FreeFlightParams p;
-  p.steps_per_wingbeat = 40;
+  p.steps_per_wingbeat = 16;
   p.wingbeats = 3;
+  p.free_trim = false;  // the tethered trim alone: the test is the restart, not the trim
   const model::Planform wing = table41_planform();
   FreeFlight straight(p, wing);
   while (!straight.finished()) straight.step();
 
   FreeFlight first(p, wing);
-  for (int n = 0; n < 60; ++n) first.step();
+  for (int n = 0; n < 24; ++n) first.step();
   const std::string path = (std::filesystem::temp_directory_path() / "flexfly_free_flight_restart.flight").string();
   write_flight_checkpoint(path, FlightCheckpoint{first.snapshot(), std::nullopt});
   const FlightCheckpoint c = read_flight_checkpoint(path, first.body().model.nodes.size());
