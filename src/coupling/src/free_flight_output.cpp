@@ -122,11 +122,9 @@ private:
 
 Observers<FreeFlight> flight_cfd_observers(const std::string& dir, const std::vector<double>& phases) {
   Observers<FreeFlight> o;
-  // Made after the flow's first step: its earlier samples are all but that step's.
+  // Made after the flow's first step: its samples so far are all written at its begin.
   o.push_back(std::make_unique<OfFlightCfd>([dir](const cfd::FlappingWingsCfd& cfd) {
-    const std::vector<cfd::FlappingSample>& h = cfd.history();
-    return std::make_unique<cfd::FlappingForcesCsv>(dir + "/forces.csv", cfd,
-                                                    std::vector<cfd::FlappingSample>(h.begin(), h.end() - 1));
+    return std::make_unique<cfd::FlappingForcesCsv>(dir + "/forces.csv", cfd, cfd.history());
   }));
   if (!phases.empty())
     o.push_back(std::make_unique<OfFlightCfd>([dir, phases](const cfd::FlappingWingsCfd&) {

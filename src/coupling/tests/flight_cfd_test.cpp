@@ -15,6 +15,8 @@
 #include "flexfly/coupling/flight_cfd.hpp"
 #include "flexfly/coupling/flight_checkpoint.hpp"
 #include "flexfly/coupling/free_flight.hpp"
+#include "flexfly/coupling/free_flight_output.hpp"
+#include "flexfly/io/csv.hpp"
 #include "flexfly/coupling/verify.hpp"
 
 using namespace flexfly;
@@ -193,4 +195,23 @@ TEST(BeamCentreline, SmoothedBendKeepsTheBentBodysCellsPositive) {
     EXPECT_LT(smallest(g.generate(beam_centreline(b, s.nodes))), 0);
     EXPECT_GT(smallest(g.generate(beam_centreline(b, s.nodes, g.profile().max_diameter()))), 0);
   }
+}
+
+TEST(FlightCfd, WritesTheFlowsForcesOncePerStep) {
+  // One tethered wingbeat with the CFD observers: forces.csv has the start and every step, once.
+  FreeFlightParams p;
+  p.steps_per_wingbeat = 16;
+  p.wingbeats = 1;
+  p.free_trim = false;
+  const model::Planform wing = table41_planform();
+  const std::string dir = (std::filesystem::temp_directory_path() / "flexfly_flight_cfd_outputs").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  FreeFlight sim(p, wing, std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid()));
+  run_simulation(sim, flight_cfd_observers(dir, {}));
+  const io::CsvTable t = io::read_csv(dir + "/forces.csv");
+  ASSERT_EQ(t.rows.size(), 17u);
+  for (std::size_t r = 1; r < t.rows.size(); ++r)
+    EXPECT_GT(t.rows[r][t.column("t_s")], t.rows[r - 1][t.column("t_s")]) << "row " << r;
+  std::filesystem::remove_all(dir);
 }
