@@ -15,10 +15,6 @@ FlightAeroLoads QuasiSteadyFlight::loads(const FlightStep& step) {
   return out;
 }
 
-FlightAeroLoads NoAerodynamics::loads(const FlightStep&) {
-  FlightAeroLoads out;
-  for (beam::WingBaseLoad& w : out.wings) w.force = w.moment = Vec3::Zero();
-  return out;
-}
+FlightAeroLoads NoAerodynamics::loads(const FlightStep&) { return {}; }  // zero wing loads, no body loads
 
 }  // namespace flexfly::coupling

@@ -293,8 +293,8 @@ beam::Loads FreeFlight::coupled_body_step(double t_local, beam::Loads loads, Aer
     AeroShare fresh_share;
     const beam::Loads fresh = loads_of(st, aero_->loads(st), fresh_share);
     S_.s = s1;
-    const Eigen::VectorXd r = flatten(fresh) - flatten(loads);
-    residual_ = r.norm() / std::max(flatten(fresh).norm(), 1e-300);
+    const Eigen::VectorXd f = flatten(fresh), r = f - flatten(loads);
+    residual_ = r.norm() / std::max(f.norm(), 1e-300);
     iterations_ = k + 1;
     share = fresh_share;
     if (residual_ <= P_.coupling_tolerance) return loads;

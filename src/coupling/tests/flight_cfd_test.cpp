@@ -83,12 +83,22 @@ TEST(CarriedKinematics, PoseVelocitiesAreTheRatesOfItsPositions) {
   EXPECT_LT((c.pose(0.010).position - b.x).norm(), 1e-18);
 }
 
-TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
+namespace {
+
+// A short flight without the free trim (the tests are of the coupling, not the trim).
+FreeFlightParams short_flight(int steps_per_wingbeat, int wingbeats) {
   FreeFlightParams p;
-  p.steps_per_wingbeat = 40;
-  p.wingbeats = 2;
-  p.tethered_wingbeats = 1;
+  p.steps_per_wingbeat = steps_per_wingbeat;
+  p.wingbeats = wingbeats;
   p.free_trim = false;
+  return p;
+}
+
+}  // namespace
+
+TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
+  FreeFlightParams p = short_flight(40, 2);
+  p.tethered_wingbeats = 1;
   const model::Planform wing = table41_planform();
   auto aero = std::make_unique<FlightCfd>(wing, p.wing_mass, flight_cfd_check_grid());
   const FlightCfd* cfd = aero.get();
@@ -121,10 +131,7 @@ TEST(FlightCfd, OneTetheredAndOneFreeWingbeatOnCoarseGrids) {
 TEST(FlightCfd, RestartFromItsCheckpointsContinuesBitForBit) {
   // The flight's checkpoint and the flow's beside it, written in the free wingbeat: the
   // restarted run gives the straight run's body and loads exactly.
-  FreeFlightParams p;
-  p.steps_per_wingbeat = 40;
-  p.wingbeats = 2;
-  p.free_trim = false;
+  const FreeFlightParams p = short_flight(40, 2);
   const model::Planform wing = table41_planform();
   auto run_to = [&](FreeFlight& sim, int steps) {
     for (int n = 0; n < steps && !sim.finished(); ++n) sim.step();
@@ -199,10 +206,7 @@ TEST(BeamCentreline, SmoothedBendKeepsTheBentBodysCellsPositive) {
 
 TEST(FlightCfd, WritesTheFlowsForcesOncePerStep) {
   // One tethered wingbeat with the CFD observers: forces.csv has the start and every step, once.
-  FreeFlightParams p;
-  p.steps_per_wingbeat = 16;
-  p.wingbeats = 1;
-  p.free_trim = false;
+  const FreeFlightParams p = short_flight(16, 1);
   const model::Planform wing = table41_planform();
   const std::string dir = (std::filesystem::temp_directory_path() / "flexfly_flight_cfd_outputs").string();
   std::filesystem::remove_all(dir);
